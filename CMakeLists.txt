@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+project(granhydro VERSION 0.1.0 LANGUAGES C CXX)
+
+# C++17 by default; the code also builds as C++20 (Kokkos 5 requires it: -DCMAKE_CXX_STANDARD=20).
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GRANHYDRO_TESTS "Build the GoogleTest suite" ON)
+option(GRANHYDRO_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(GRANHYDRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+set(GRANHYDRO_KOKKOS_FLAVOUR "openmp" CACHE STRING
+    "Which Kokkos of scripts/setup-deps.sh to use when no Kokkos_ROOT is given (openmp|debug)")
+
+# A user's Kokkos (-DKokkos_ROOT=... or Kokkos_DIR) always wins; otherwise the one that
+# scripts/setup-deps.sh built into the cache outside the tree.
+if(NOT DEFINED Kokkos_ROOT AND NOT DEFINED ENV{Kokkos_ROOT} AND NOT DEFINED Kokkos_DIR)
+  if(DEFINED ENV{GRANHYDRO_CACHE})
+    set(_cache "$ENV{GRANHYDRO_CACHE}")
+  elseif(DEFINED ENV{XDG_CACHE_HOME})
+    set(_cache "$ENV{XDG_CACHE_HOME}/granhydro")
+  else()
+    set(_cache "$ENV{HOME}/.cache/granhydro")
+  endif()
+  set(Kokkos_ROOT "${_cache}/kokkos-3.4.01-${GRANHYDRO_KOKKOS_FLAVOUR}")
+endif()
+find_package(Kokkos 3.4 REQUIRED)
+message(STATUS "granhydro: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${Kokkos_DEVICES}")
+
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+
+find_package(Git QUIET)
+set(GRANHYDRO_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _commit
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
+  if(_rc EQUAL 0)
+    set(GRANHYDRO_GIT_COMMIT "${_commit}")
+  endif()
+endif()
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/granhydro/version.hpp @ONLY)
+
+add_library(granhydro_warnings INTERFACE)
+target_compile_options(granhydro_warnings INTERFACE
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow>)
+if(GRANHYDRO_SANITIZE)
+  target_compile_options(granhydro_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(granhydro_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(GRANHYDRO_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANHYDRO_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmarks)
+  else()
+    message(STATUS "granhydro: Google Benchmark not found; benchmarks skipped")
+  endif()
+endif()

@@ -1,0 +1,30 @@
+#pragma once
+// The few spellings that differ between Kokkos 3.4 and 5.x, in one place (docs/portability.md).
+// Everything else in granhydro uses the spelling common to both.
+#include <Kokkos_Core.hpp>
+
+// Kokkos 3.4 defines only KOKKOS_VERSION (MMmmpp); KOKKOS_VERSION_MAJOR would read as 0 in #if.
+#define GRANHYDRO_KOKKOS_MAJOR (KOKKOS_VERSION / 10000)
+
+namespace granhydro {
+
+// Math functions: Kokkos::Experimental:: in 3.x, Kokkos:: from 4.0 on; each rejects the other.
+#if KOKKOS_VERSION >= 40000
+namespace kmath = ::Kokkos;
+#else
+namespace kmath = ::Kokkos::Experimental;
+#endif
+
+// min/max/abs are missing from 3.4's math namespace; these work on every version and on device.
+KOKKOS_INLINE_FUNCTION double dmin(double a, double b) { return a < b ? a : b; }
+KOKKOS_INLINE_FUNCTION double dmax(double a, double b) { return a > b ? a : b; }
+KOKKOS_INLINE_FUNCTION double dabs(double a) { return a < 0 ? -a : a; }
+
+// Kokkos::numbers::pi is 5.x only.
+constexpr double kPi = 3.14159265358979323846;
+
+// HostMirror was removed in 5.2; host_mirror_type exists in both.
+template <class View>
+using HostMirror = typename View::host_mirror_type;
+
+}  // namespace granhydro

@@ -1,0 +1,104 @@
+#pragma once
+// The constitutive model of Bougie & Duckert (PRE 83, 011303, 2011), Sec. II.A: Jenkins–Richman
+// transport for frictionless inelastic hard spheres with the Goldshtein equation of state.
+// Units: particle mass M = 1; sigma is the grain diameter (1 by default); T is an energy.
+// Every function is callable on host and device; physics-brief.md §1, §5, §8 give the formulas.
+#include "granhydro/compat.hpp"
+
+namespace granhydro {
+
+struct Transport {
+  double mu;      // shear viscosity
+  double lambda;  // bulk viscosity
+  double kappa;   // thermal conductivity
+};
+
+struct Granular {
+  double e = 0.7;         // normal restitution coefficient, 0 < e <= 1
+  double nu_max = 0.65;   // random close packing in g0
+  double nu_cap = 0.645;  // g0 is evaluated at min(nu, nu_cap): keeps it finite past nu_max
+  double sigma = 1.0;     // grain diameter
+  double ell_max = 0.0;   // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
+
+  // nu = (pi/6) n sigma^3 and its inverse.
+  KOKKOS_INLINE_FUNCTION double volume_fraction(double n) const {
+    return (kPi / 6.0) * n * sigma * sigma * sigma;
+  }
+  KOKKOS_INLINE_FUNCTION double number_density(double nu) const {
+    return 6.0 * nu / (kPi * sigma * sigma * sigma);
+  }
+  KOKKOS_INLINE_FUNCTION double capped(double nu) const { return dmin(dmax(nu, 0.0), nu_cap); }
+
+  // Exponent a = (4/3) nu_max of the contact value.
+  KOKKOS_INLINE_FUNCTION double g0_exponent() const { return (4.0 / 3.0) * nu_max; }
+
+  // Radial distribution at contact, g0 = 1 / (1 - (nu/nu_max)^a), at the capped nu.
+  KOKKOS_INLINE_FUNCTION double g0(double nu) const {
+    const double x = kmath::pow(capped(nu) / nu_max, g0_exponent());
+    return 1.0 / (1.0 - x);
+  }
+  // G = nu g0(nu).
+  KOKKOS_INLINE_FUNCTION double G(double nu) const { return nu * g0(nu); }
+  // chi = p/(nT) = 1 + 2(1+e) G.
+  KOKKOS_INLINE_FUNCTION double chi(double nu) const { return 1.0 + 2.0 * (1.0 + e) * G(nu); }
+  // d chi/d nu = 2(1+e) g0 [1 + a (g0 - 1)] below the cap; past it g0 is frozen, so 2(1+e) g0.
+  KOKKOS_INLINE_FUNCTION double dchi_dnu(double nu) const {
+    const double g = g0(nu);
+    const double bracket = nu < nu_cap ? 1.0 + g0_exponent() * (g - 1.0) : 1.0;
+    return 2.0 * (1.0 + e) * g * bracket;
+  }
+
+  // Pressure p = n T chi.
+  KOKKOS_INLINE_FUNCTION double pressure(double n, double T) const {
+    return n * T * chi(volume_fraction(n));
+  }
+  // Adiabatic sound speed: c^2 = T chi [1 + (2/3) chi + (nu/chi) dchi/dnu] (brief §8; BD11 typo fixed).
+  KOKKOS_INLINE_FUNCTION double sound_speed(double n, double T) const {
+    const double nu = volume_fraction(n);
+    const double c = chi(nu);
+    return kmath::sqrt(dmax(T, 0.0) * (c + (2.0 / 3.0) * c * c + nu * dchi_dnu(nu)));
+  }
+
+  // Mean free path ell = sigma / (6 sqrt(2) nu g0).
+  KOKKOS_INLINE_FUNCTION double mean_free_path(double n) const {
+    const double nu = volume_fraction(n);
+    return sigma / (6.0 * kmath::sqrt(2.0) * nu * g0(nu));
+  }
+  // Knudsen limiter factor min(1, ell_max/ell); 1 when the limiter is off. Finite as n -> 0.
+  KOKKOS_INLINE_FUNCTION double knudsen_factor(double nu, double g) const {
+    if (ell_max <= 0.0) return 1.0;
+    return dmin(1.0, ell_max * 6.0 * kmath::sqrt(2.0) * nu * g / sigma);
+  }
+
+  // mu, lambda, kappa together (they share g0). The 1/G terms are written with n/G = 6/(pi s^3 g0),
+  // so they stay finite at n = 0.
+  KOKKOS_INLINE_FUNCTION Transport transport(double n, double T) const {
+    const double nu = volume_fraction(n);
+    const double g = g0(nu);
+    const double Gv = nu * g;
+    const double s3 = sigma * sigma * sigma;
+    const double n_over_G = 6.0 / (kPi * s3 * g);
+    const double sqT = kmath::sqrt(dmax(T, 0.0));
+    const double sqpi = kmath::sqrt(kPi);
+    const double cmu = 0.8 * (1.0 + 12.0 / kPi);            // 3.85578
+    const double ckap = 1.2 * (1.0 + 32.0 / (9.0 * kPi));   // 2.55812
+    const double lim = knudsen_factor(nu, g);
+    Transport t;
+    t.mu = lim * (sqpi / 6.0) * sigma * sqT * (5.0 / 16.0 * n_over_G + n * (1.0 + cmu * Gv));
+    t.lambda = lim * (8.0 / (3.0 * sqpi)) * n * sigma * sqT * Gv;
+    t.kappa = lim * (15.0 * sqpi / 16.0) * sigma * sqT * (5.0 / 24.0 * n_over_G + n * (1.0 + ckap * Gv));
+    return t;
+  }
+  KOKKOS_INLINE_FUNCTION double shear_viscosity(double n, double T) const { return transport(n, T).mu; }
+  KOKKOS_INLINE_FUNCTION double bulk_viscosity(double n, double T) const { return transport(n, T).lambda; }
+  KOKKOS_INLINE_FUNCTION double conductivity(double n, double T) const { return transport(n, T).kappa; }
+
+  // Collisional energy loss per volume and time, gamma = (12/sqrt(pi)) (1-e^2) n T^{3/2} G / sigma.
+  KOKKOS_INLINE_FUNCTION double collisional_loss(double n, double T) const {
+    const double Tp = dmax(T, 0.0);
+    return (12.0 / kmath::sqrt(kPi)) * (1.0 - e * e) * n * Tp * kmath::sqrt(Tp) *
+           G(volume_fraction(n)) / sigma;
+  }
+};
+
+}  // namespace granhydro

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Compile (-c, no link) every translation unit of granhydro against Kokkos 5.2.2's headers:
+#   scripts/kokkos5-compile-check.sh gcc    g++ -std=c++20 -fopenmp (the headers as shipped: OpenMP)
+#   scripts/kokkos5-compile-check.sh nvcc   nvcc -arch=sm_90 (the overlay: Serial host + CUDA device)
+# This proves the code is Kokkos-5 clean and device clean without a GPU. The headers come from
+# scripts/setup-deps.sh kokkos5-headers. Objects go to build/k5-<mode>/ and are thrown away.
+set -euo pipefail
+mode=${1:?usage: kokkos5-compile-check.sh gcc|nvcc}
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cache=${GRANHYDRO_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/granhydro}
+k5="$cache/kokkos-5.2.2-headers"
+[ -f "$k5/.granhydro-complete" ] || "$top/scripts/setup-deps.sh" kokkos5-headers
+out="$top/build/k5-$mode"
+mkdir -p "$out/generated/granhydro"
+sed -e 's/@PROJECT_VERSION@/check/' -e 's/@GRANHYDRO_GIT_COMMIT@/check/' \
+  "$top/cmake/version.hpp.in" > "$out/generated/granhydro/version.hpp"
+common=(-I"$top/include" -I"$out/generated" -I/usr/include/hdf5/serial -I"$top/tests/common" -DNDEBUG)
+launcher=(); command -v ccache >/dev/null && launcher=(ccache)
+case $mode in
+  gcc)  cmd=("${launcher[@]}" g++ -std=c++20 -O1 -fopenmp -Wall -Wextra -Werror=return-type
+             -isystem "$k5/usr/include/kokkos" "${common[@]}" -c) ;;
+  nvcc) nvcc=$(command -v nvcc || echo /usr/local/cuda/bin/nvcc)
+        cmd=("${launcher[@]}" "$nvcc" -x cu -std=c++20 -O1 -arch=sm_90 --extended-lambda
+             --expt-relaxed-constexpr -Werror cross-execution-space-call
+             -isystem "$k5/cuda-overlay" -isystem "$k5/usr/include/kokkos" "${common[@]}" -c) ;;
+  *) echo "mode must be gcc or nvcc" >&2; exit 2 ;;
+esac
+mapfile -t units < <(cd "$top" && git ls-files --cached --others --exclude-standard \
+  'src/*.cpp' 'tests/*.cpp' 'benchmarks/*.cpp' | sort)
+echo "[k5-$mode] compiling ${#units[@]} translation units against Kokkos 5.2.2"
+start=$(date +%s)
+failed=0
+printf '%s\n' "${units[@]}" | xargs -P "$(nproc)" -I{} bash -c '
+  u={}; o="'"$out"'/$(echo "$u" | tr / _).o"
+  if ! "$@" "'"$top"'/$u" -o "$o" > "$o.log" 2>&1; then echo "[k5] FAILED $u"; cat "$o.log" | head -40; exit 1; fi
+  echo "[k5] ok $u"' _ "${cmd[@]}" || failed=1
+echo "[k5-$mode] $(( $(date +%s) - start )) s"
+[ $failed = 0 ] && echo "[k5-$mode] all translation units compiled" || { echo "[k5-$mode] compile check FAILED"; exit 1; }

@@ -1,0 +1,115 @@
+// The constitutive model against independent reference values (physics-brief §1, §8, §9.7).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "granhydro/physics/granular.hpp"
+
+using granhydro::Granular;
+using granhydro::kPi;
+
+namespace {
+Granular bd11() { return Granular{}; }  // e = 0.7, nu_max = 0.65
+double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+}  // namespace
+
+TEST(Granular, ContactValueAndChiAtNu06) {
+  const Granular g = bd11();
+  EXPECT_LT(rel(g.g0(0.6), 14.921), 5e-5);
+  EXPECT_LT(rel(g.G(0.6), 8.9527), 5e-5);
+  EXPECT_LT(rel(g.chi(0.6), 31.439), 5e-5);
+  EXPECT_LT(rel(g.dchi_dnu(0.6), 662.81), 5e-5);
+}
+
+TEST(Granular, SoundSpeedTable) {
+  const Granular g = bd11();
+  const double nu[] = {1e-3, 0.1, 0.5, 0.6};
+  const double ref[] = {1.295, 1.814, 10.222, 32.986};
+  for (int k = 0; k < 4; ++k) {
+    const double T = 2.5;  // c/sqrt(T) must not depend on T
+    const double c = g.sound_speed(g.number_density(nu[k]), T) / std::sqrt(T);
+    EXPECT_LT(rel(c, ref[k]), 4e-4) << "nu = " << nu[k];
+  }
+}
+
+TEST(Granular, SoundSpeedDiluteLimitIsMonatomicGas) {
+  const Granular g = bd11();
+  const double T = 1.7, n = g.number_density(1e-9);
+  EXPECT_LT(rel(g.sound_speed(n, T) * g.sound_speed(n, T), 5.0 * T / 3.0), 1e-7);
+}
+
+TEST(Granular, DiluteLimitsOfTransportAndLoss) {
+  const Granular g = bd11();
+  const double T = 0.8, nu = 1e-9, n = g.number_density(nu);
+  const auto t = g.transport(n, T);
+  EXPECT_LT(rel(t.mu, 5.0 / 16.0 * std::sqrt(T / kPi)), 1e-7);          // Chapman-Enskog mu0
+  EXPECT_LT(rel(t.kappa, 75.0 / 64.0 * std::sqrt(T / kPi)), 1e-7);      // Chapman-Enskog kappa0
+  EXPECT_LT(rel(g.collisional_loss(n, T), 2.0 * std::sqrt(kPi) * (1 - 0.49) * n * n * std::pow(T, 1.5)),
+            1e-7);
+  EXPECT_LT(t.lambda / t.mu, 1e-8);
+  // Prandtl number c_p mu / kappa with c_p = 5/2 per particle (M = 1)
+  EXPECT_LT(rel(2.5 * t.mu / t.kappa, 2.0 / 3.0), 1e-7);
+}
+
+TEST(Granular, BulkToShearRatio) {
+  const Granular g = bd11();
+  const double nu[] = {0.1, 0.3, 0.6}, ref[] = {0.159, 0.807, 1.28};
+  for (int k = 0; k < 3; ++k) {
+    const auto t = g.transport(g.number_density(nu[k]), 1.0);
+    EXPECT_LT(rel(t.lambda / t.mu, ref[k]), 4e-3) << "nu = " << nu[k];
+  }
+}
+
+TEST(Granular, ClosedFormCoefficients) {
+  // mu, kappa, lambda, gamma written out from BD11 Eqs. (8)-(11) at a dense point.
+  const Granular g = bd11();
+  const double nu = 0.45, T = 0.3, n = g.number_density(nu), G = g.G(nu), s = std::sqrt(T);
+  const auto t = g.transport(n, T);
+  EXPECT_LT(rel(t.mu, std::sqrt(kPi) / 6 * n * s * (5 / (16 * G) + 1 + 0.8 * (1 + 12 / kPi) * G)), 1e-13);
+  EXPECT_LT(rel(t.kappa, 15 * std::sqrt(kPi) / 16 * n * s * (5 / (24 * G) + 1 + 1.2 * (1 + 32 / (9 * kPi)) * G)),
+            1e-13);
+  EXPECT_LT(rel(t.lambda, 8 / (3 * std::sqrt(kPi)) * n * s * G), 1e-13);
+  EXPECT_LT(rel(g.collisional_loss(n, T), 12 / std::sqrt(kPi) * 0.51 * n * T * s * G), 1e-13);
+  EXPECT_LT(rel(g.pressure(n, T), n * T * (1 + 2 * 1.7 * G)), 1e-13);
+}
+
+TEST(Granular, DchiMatchesCentredDifference) {
+  const Granular g = bd11();
+  for (double nu = 0.005; nu <= 0.64 + 1e-12; nu += 0.005) {
+    const double h = 1e-6 * nu;
+    const double fd = (g.chi(nu + h) - g.chi(nu - h)) / (2 * h);
+    EXPECT_LT(rel(g.dchi_dnu(nu), fd), 1e-6) << "nu = " << nu;
+  }
+}
+
+TEST(Granular, MeanFreePath) {
+  const Granular g = bd11();
+  EXPECT_LT(rel(g.mean_free_path(g.number_density(0.01)), 11.5), 5e-3);
+  EXPECT_LT(rel(g.mean_free_path(g.number_density(0.1)), 0.95), 5e-3);
+  EXPECT_LT(rel(g.mean_free_path(g.number_density(0.6)), 1.0 / (6 * std::sqrt(2.0) * 0.6 * g.g0(0.6))), 1e-13);
+}
+
+TEST(Granular, CapKeepsContactValueFinitePastClosePacking) {
+  const Granular g = bd11();
+  EXPECT_DOUBLE_EQ(g.g0(0.7), g.g0(g.nu_cap));
+  EXPECT_GT(g.g0(0.7), 0.0);
+  EXPECT_TRUE(std::isfinite(g.sound_speed(g.number_density(0.9), 1.0)));
+  // Past the cap chi stays monotone (pressure keeps rising with density).
+  EXPECT_GT(g.chi(0.70), g.chi(0.65));
+}
+
+TEST(Granular, KnudsenLimiter) {
+  Granular g = bd11();
+  const double T = 1.0;
+  const double n_dilute = g.number_density(1e-4);  // ell = 1178 sigma
+  const auto off = g.transport(n_dilute, T);
+  g.ell_max = 10.0;
+  const auto on = g.transport(n_dilute, T);
+  EXPECT_LT(rel(on.mu / off.mu, 10.0 / g.mean_free_path(n_dilute)), 1e-12);
+  EXPECT_LT(rel(on.kappa / off.kappa, 10.0 / g.mean_free_path(n_dilute)), 1e-12);
+  // In the dense layer (ell << ell_max) the limiter does nothing.
+  const double n_dense = g.number_density(0.3);
+  Granular g0 = bd11();
+  EXPECT_DOUBLE_EQ(g.transport(n_dense, T).mu, g0.transport(n_dense, T).mu);
+  EXPECT_DOUBLE_EQ(g.transport(n_dense, T).kappa, g0.transport(n_dense, T).kappa);
+}
