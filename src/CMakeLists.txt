@@ -3,6 +3,9 @@
 add_library(granhydro_core
   physics/eos_table.cpp
   version_info.cpp
+  io/config_file.cpp
+  io/snapshot.cpp
+  io/checkpoint.cpp
 )
 target_include_directories(granhydro_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)

@@ -17,3 +17,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_granular.cpp
   unit/test_granular_device.cpp
 )
+
+# Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/config/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/io/tests.cmake)

@@ -1,0 +1,94 @@
+#pragma once
+// Every physical and numerical parameter of a run, as plain data. The config file parser
+// (io/config_file.hpp) fills it; the solver reads it; nothing here knows about files or Kokkos.
+// Units: sigma = M = g = 1 (lengths in grain diameters, times in sqrt(sigma/g)).
+#include <cstdint>
+#include <string>
+
+#include "granhydro/physics/granular.hpp"
+
+namespace granhydro {
+
+enum class Integrator { euler, rk2 };       // forward Euler (BD11's first order) or SSP-RK2 (Heun)
+enum class Limiter { minmod, mc };          // slope limiter of the MUSCL reconstruction
+enum class Riemann { hll, rusanov };        // approximate Riemann flux of the inviscid part
+enum class WallSlip { no_slip, free_slip }; // tangential velocity condition at plate and ceiling
+enum class WallThermal { adiabatic, inelastic };  // dT/dz = 0, or the inelastic-wall energy sink
+enum class InitProfile { hydrostatic, uniform };   // brief §9.3 elastic layer, or a uniform state
+
+struct GridConfig {
+  int nx = 168, ny = 1, nz = 160;           // interior cells; ny = 1 is quasi-2D, nx = ny = 1 a column
+  double Lx = 168.0, Ly = 1.0, Lz = 160.0;  // box lengths; Lz is the ceiling height above the plate
+  bool periodic_z = false;                  // true: no walls at all (verification in periodic boxes)
+};
+
+struct DriveConfig {
+  double Gamma = 2.2;   // peak plate acceleration / g
+  double fstar = 0.25;  // f* = f sqrt(H/g)
+  double H = 5.4;       // layer depth N sigma^3/(Lx Ly): mass per area is H/sigma^3 particles
+  double g = 1.0;       // gravity (0 switches gravity and drive off, for verification)
+};
+
+struct WallConfig {
+  WallSlip slip = WallSlip::no_slip;
+  WallThermal thermal = WallThermal::adiabatic;
+  double e_wall = 0.7;  // wall restitution for the inelastic sink
+};
+
+struct FloorConfig {
+  double nu_floor = 1e-6;  // positivity floor on the volume fraction (counted, mass reported)
+  double T_floor = 1e-8;   // positivity floor on the temperature (counted)
+};
+
+struct NumericsConfig {
+  Integrator integrator = Integrator::rk2;
+  Limiter limiter = Limiter::mc;
+  Riemann riemann = Riemann::hll;
+  bool transport = true;         // viscous stress and heat flux on/off (off: inviscid Euler)
+  bool collisional_loss = true;  // the gamma sink on/off
+  double cfl = 0.4;              // safety factor C on the acoustic limit
+  double cfl_diffusive = 0.4;    // safety factor on the viscous, thermal and cooling limits
+  double dt_growth = 1.2;        // dt may grow at most by this factor per step
+  double dt_min = 1e-10;         // abort when dt falls below this
+  double dt_max = 1.0;           // never step further than this
+};
+
+struct InitConfig {
+  InitProfile profile = InitProfile::hydrostatic;
+  double T0 = 1.0;             // initial temperature
+  double nu0 = 0.1;            // volume fraction of the uniform profile
+  double perturbation = 1e-3;  // relative size of the seeded random perturbation of n
+  std::uint64_t seed = 1;      // same seed, same perturbation, on every backend
+};
+
+struct RunControl {
+  double cycles = 10.0;    // plate cycles to run (when drive.g > 0 and Gamma > 0)
+  double t_end = 0.0;      // or a time to run to; used when > 0
+  long max_steps = 0;      // stop after this many steps; 0 = no limit
+};
+
+struct OutputConfig {
+  std::string dir = "out/run";   // output folder; never overwritten without --overwrite
+  double snapshot_phase = 0.0;   // snapshot every this fraction of a cycle; 0 = none
+  double snapshot_from = 0.0;    // ... during cycles [snapshot_from, snapshot_to)
+  double snapshot_to = 1e30;
+  long snapshot_steps = 0;       // or every N steps; 0 = off
+  long history_steps = 100;      // history line every N steps
+  double checkpoint_cycles = 1.0;  // checkpoint every this many cycles; 0 = off
+  double wall_limit_s = 0.0;     // checkpoint and stop after this wall time; 0 = none
+  double progress_s = 5.0;       // progress line every this many seconds
+};
+
+struct SimConfig {
+  GridConfig grid;
+  Granular granular{0.7, 0.65, 0.645, 1.0, 10.0};  // e, nu_max, nu_cap, sigma, ell_max
+  DriveConfig drive;
+  WallConfig walls;
+  FloorConfig floors;
+  NumericsConfig numerics;
+  InitConfig init;
+  RunControl run;
+  OutputConfig output;
+};
+
+}  // namespace granhydro

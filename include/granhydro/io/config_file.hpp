@@ -1,0 +1,37 @@
+#pragma once
+// TOML run configs: parse, validate, override (`--set section.key=value`), and print back.
+// One table of key definitions (section, key, type, default, allowed range, units, meaning) serves
+// the parser, the validation messages, `granhydro check`, and docs/config.md.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "granhydro/driver/sim_config.hpp"
+
+namespace granhydro {
+
+// Thrown for every bad input; what() is one line that names the key (e.g. "grid.nx") and the
+// allowed range or values, and the file (and line, where known). Callers exit with code 2.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Read a TOML file, then apply overrides of the form "section.key=value" in order.
+// Unknown sections/keys, wrong types and out-of-range values throw ConfigError.
+SimConfig parse_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same, from TOML text (name is used in messages).
+SimConfig parse_config_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides = {});
+
+// Checks across keys (e.g. nu_cap < nu_max, snapshot_from < snapshot_to); throws ConfigError.
+void validate(const SimConfig& c);
+
+// The fully resolved configuration as TOML text that parse_config_text reads back to the same
+// SimConfig (every key, all sections). Written into every output and checkpoint.
+std::string to_toml(const SimConfig& c);
+
+// Markdown reference of every key (units, default, range, meaning): docs/config.md is this text.
+std::string config_reference_markdown();
+
+}  // namespace granhydro

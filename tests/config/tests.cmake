@@ -1,0 +1,1 @@
+# owned by the config work: tests of io/config_file

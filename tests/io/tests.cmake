@@ -1,0 +1,1 @@
+# owned by the I/O work: tests of io/snapshot and io/checkpoint
