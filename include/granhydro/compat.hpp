@@ -20,6 +20,15 @@ KOKKOS_INLINE_FUNCTION double dmin(double a, double b) { return a < b ? a : b; }
 KOKKOS_INLINE_FUNCTION double dmax(double a, double b) { return a > b ? a : b; }
 KOKKOS_INLINE_FUNCTION double dabs(double a) { return a < 0 ? -a : a; }
 
+// The execution space of every granhydro kernel. GRANHYDRO_FORCE_SERIAL builds the same kernels
+// on Kokkos::Serial (the serial-vs-OpenMP regression test links such a second copy of the core).
+#if defined(GRANHYDRO_FORCE_SERIAL)
+using ExecSpace = Kokkos::Serial;
+#else
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+#endif
+using Policy = Kokkos::RangePolicy<ExecSpace>;
+
 // Kokkos::numbers::pi is 5.x only.
 constexpr double kPi = 3.14159265358979323846;
 

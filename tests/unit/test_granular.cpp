@@ -89,13 +89,31 @@ TEST(Granular, MeanFreePath) {
   EXPECT_LT(rel(g.mean_free_path(g.number_density(0.6)), 1.0 / (6 * std::sqrt(2.0) * 0.6 * g.g0(0.6))), 1e-13);
 }
 
-TEST(Granular, CapKeepsContactValueFinitePastClosePacking) {
+TEST(Granular, ContactValueContinuesLinearlyPastTheCap) {
   const Granular g = bd11();
-  EXPECT_DOUBLE_EQ(g.g0(0.7), g.g0(g.nu_cap));
-  EXPECT_GT(g.g0(0.7), 0.0);
+  const double c = g.nu_cap, h = 1e-7;
+  // continuous, with a continuous slope, at the cap
+  EXPECT_LT(rel(g.g0(c + h), g.g0(c - h)), 1e-4);
+  const double slope_below = (g.g0(c - h) - g.g0(c - 3 * h)) / (2 * h);
+  const double slope_above = (g.g0(c + 3 * h) - g.g0(c + h)) / (2 * h);
+  EXPECT_LT(rel(slope_above, slope_below), 1e-3);
+  // linear past it, finite past nu_max, and the pressure keeps rising
+  const double s = (g.g0(0.70) - g.g0(0.68)) / 0.02;
+  EXPECT_LT(rel(g.g0(0.66) + s * 0.04, g.g0(0.70)), 1e-12);
   EXPECT_TRUE(std::isfinite(g.sound_speed(g.number_density(0.9), 1.0)));
-  // Past the cap chi stays monotone (pressure keeps rising with density).
-  EXPECT_GT(g.chi(0.70), g.chi(0.65));
+  EXPECT_GT(g.chi(0.70), 5.0 * g.chi(0.65));
+  // d chi/d nu still matches a centred difference past the cap
+  const double fd = (g.chi(0.7 + 1e-7) - g.chi(0.7 - 1e-7)) / 2e-7;
+  EXPECT_LT(rel(g.dchi_dnu(0.7), fd), 1e-6);
+}
+
+TEST(Granular, DensityFromPressureInvertsTheEos) {
+  const Granular g = bd11();
+  for (double nu : {1e-9, 1e-4, 0.05, 0.3, 0.55, 0.62, 0.644, 0.66, 0.75}) {
+    const double n = g.number_density(nu), T = 0.037;
+    const double p = g.pressure(n, T);
+    for (double guess : {n * 0.01, n, n * 3.0}) EXPECT_LT(rel(g.density_from_pressure(p, T, guess), n), 1e-12) << nu;
+  }
 }
 
 TEST(Granular, KnudsenLimiter) {

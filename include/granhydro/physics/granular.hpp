@@ -16,7 +16,7 @@ struct Transport {
 struct Granular {
   double e = 0.7;         // normal restitution coefficient, 0 < e <= 1
   double nu_max = 0.65;   // random close packing in g0
-  double nu_cap = 0.645;  // g0 is evaluated at min(nu, nu_cap): keeps it finite past nu_max
+  double nu_cap = 0.645;  // past nu_cap, g0 continues linearly: finite past nu_max
   double sigma = 1.0;     // grain diameter
   double ell_max = 0.0;   // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
 
@@ -32,20 +32,65 @@ struct Granular {
   // Exponent a = (4/3) nu_max of the contact value.
   KOKKOS_INLINE_FUNCTION double g0_exponent() const { return (4.0 / 3.0) * nu_max; }
 
-  // Radial distribution at contact, g0 = 1 / (1 - (nu/nu_max)^a), at the capped nu.
+  // Radial distribution at contact, g0 = 1 / (1 - (nu/nu_max)^a), below nu_cap. Past the cap it is
+  // continued linearly with its slope at the cap (C^1): finite and monotone, so pressure keeps
+  // rising when a cold layer is squeezed past close packing (the true g0 diverges at nu_max).
   KOKKOS_INLINE_FUNCTION double g0(double nu) const {
-    const double x = kmath::pow(capped(nu) / nu_max, g0_exponent());
-    return 1.0 / (1.0 - x);
+    double g, dg;
+    g0_and_slope(nu, g, dg);
+    return g;
+  }
+  KOKKOS_INLINE_FUNCTION void g0_and_slope(double nu, double& g, double& dg) const {
+    const double a = g0_exponent();
+    const double v = capped(nu);
+    const double x = kmath::pow(v / nu_max, a);
+    const double gc = 1.0 / (1.0 - x);
+    const double dgc = v > 0.0 ? (a / v) * gc * (gc - 1.0) : 0.0;  // dg0/dnu = (a/nu) g0 (g0 - 1)
+    if (nu <= nu_cap) {
+      g = gc;
+      dg = dgc;
+    } else {
+      g = gc + dgc * (nu - nu_cap);
+      dg = dgc;
+    }
   }
   // G = nu g0(nu).
   KOKKOS_INLINE_FUNCTION double G(double nu) const { return nu * g0(nu); }
   // chi = p/(nT) = 1 + 2(1+e) G.
   KOKKOS_INLINE_FUNCTION double chi(double nu) const { return 1.0 + 2.0 * (1.0 + e) * G(nu); }
-  // d chi/d nu = 2(1+e) g0 [1 + a (g0 - 1)] below the cap; past it g0 is frozen, so 2(1+e) g0.
+  // d chi/d nu = 2(1+e) (g0 + nu dg0/dnu) = 2(1+e) g0 [1 + a (g0 - 1)] below the cap.
   KOKKOS_INLINE_FUNCTION double dchi_dnu(double nu) const {
-    const double g = g0(nu);
-    const double bracket = nu < nu_cap ? 1.0 + g0_exponent() * (g - 1.0) : 1.0;
-    return 2.0 * (1.0 + e) * g * bracket;
+    double g, dg;
+    g0_and_slope(nu, g, dg);
+    return 2.0 * (1.0 + e) * (g + nu * dg);
+  }
+
+  // chi and d chi/d nu together, with a single pow (the hot path of the EOS inversion).
+  KOKKOS_INLINE_FUNCTION void chi_and_slope(double nu, double& c, double& dc) const {
+    double g, dg;
+    g0_and_slope(nu, g, dg);
+    c = 1.0 + 2.0 * (1.0 + e) * nu * g;
+    dc = 2.0 * (1.0 + e) * (g + nu * dg);
+  }
+
+  // Inverse of the EOS at fixed T: the n with n T chi(nu) = p. nu chi(nu) is increasing and convex,
+  // so Newton converges monotonically once above the root; n_guess (e.g. the cell's own n) is the
+  // start. Used by the hydrostatic reconstruction, where p and T are reconstructed and n follows.
+  KOKKOS_INLINE_FUNCTION double density_from_pressure(double p, double T, double n_guess) const {
+    const double target = volume_fraction(p / T);  // nu chi(nu) must equal this
+    double nu = dmax(volume_fraction(n_guess), 1e-300);
+    for (int it = 0; it < 40; ++it) {
+      double c, dc;
+      chi_and_slope(nu, c, dc);
+      const double f = nu * c - target;
+      double next = nu - f / (c + nu * dc);
+      if (!(next > 0.0)) next = 0.5 * nu;
+      // 1e-14: past this, iterates only move by round-off
+      const bool done = dabs(next - nu) <= 1e-14 * nu;
+      nu = next;
+      if (done) break;
+    }
+    return number_density(nu);
   }
 
   // Pressure p = n T chi.

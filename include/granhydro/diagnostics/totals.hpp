@@ -1,0 +1,24 @@
+#pragma once
+// Global sums and the mass-weighted "1% of the layer's mass" maxima of BD11 §IV.
+#include "granhydro/mesh/fields.hpp"
+
+namespace granhydro {
+
+struct Totals {
+  double mass = 0;         // sum n dV
+  double momentum[3] = {0, 0, 0};
+  double energy = 0;       // sum E dV (kinetic + thermal, no potential)
+  double kinetic = 0;
+};
+
+Totals totals(const Fields& f);
+
+// Quantities of the 1%-of-mass statistic, evaluated per cell from W.
+enum class CellQuantity { mach, abs_dpdx, abs_dpdz, abs_ux };
+
+// The largest value q* such that the cells with q >= q* hold at least `fraction` of the total mass
+// (a mass-weighted upper percentile; BD11 takes fraction = 0.01). Bisection with parallel_reduce,
+// so no field leaves the device. W must be current and its ghosts filled (gradients use them).
+double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction = 0.01);
+
+}  // namespace granhydro

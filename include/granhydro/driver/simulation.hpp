@@ -1,0 +1,93 @@
+#pragma once
+// The host-side simulation driver: owns the fields, the clock, adaptive dt, the plate motion and
+// the floor/cap accounting. It calls named kernels (numerics/, boundary/, diagnostics/) and holds
+// no execution policies itself. Usable from tests: set up, advance, read fields back.
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "granhydro/boundary/halo.hpp"
+#include "granhydro/boundary/plate.hpp"
+#include "granhydro/diagnostics/totals.hpp"
+#include "granhydro/driver/kernel_timer.hpp"
+#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/mesh/fields.hpp"
+#include "granhydro/numerics/primitives.hpp"
+#include "granhydro/numerics/timestep.hpp"
+
+namespace granhydro {
+
+// A run that cannot go on: NaN or negative state, dt below its floor. what() says where and why.
+struct SolverError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Accumulated since the start of the run (and carried through checkpoints).
+struct Counters {
+  double nu_floor_cells = 0, mass_added = 0, T_floor_cells = 0, energy_added = 0, cap_cells = 0;
+};
+
+// A primitive state at a point, for tests and custom set-ups: n, velocity, T.
+struct PointState {
+  double n = 0, u[3] = {0, 0, 0}, T = 0;
+};
+using StateFunction = std::function<PointState(double x, double y, double z)>;
+
+class Simulation {
+ public:
+  explicit Simulation(const SimConfig& cfg);  // allocates and sets the configured initial state
+
+  // One step of at most dt_cap (and the CFL limit, the growth cap, dt_max). Returns the dt taken.
+  double step(double dt_cap = 1e300);
+  // Step until time t exactly (the last step is shortened to land on it).
+  void advance_to(double t);
+  // Take exactly n steps.
+  void advance_steps(long n);
+
+  double time() const { return t_; }
+  long steps() const { return step_; }
+  double last_dt() const { return dt_last_; }
+  const Grid& grid() const { return fields_.grid; }
+  const Plate& plate() const { return plate_; }
+  const SimConfig& config() const { return cfg_; }
+  const Counters& counters() const { return counters_; }
+  const StepLimits& limits() const { return limits_; }
+  KernelTimes& kernel_times() { return times_; }
+  const Fields& fields() const { return fields_; }
+
+  Totals totals() const;
+  // Mass-weighted 1%-of-mass maximum of a quantity (BD11 §IV), on the current state.
+  double mass_fraction_max(CellQuantity q, double fraction = 0.01);
+
+  // Replace the state by a primitive-state function of the cell centre (host; tests, set-ups).
+  void set_state(const StateFunction& fn);
+  // Interior of one primitive variable (Prim index), nz*ny*nx values, i fastest.
+  std::vector<double> primitive(int var);
+  // Interior of the conserved state, ((v*nz + k)*ny + j)*nx + i; and its inverse (restart).
+  std::vector<double> conserved() const;
+  void restore(const std::vector<double>& u, double t, long step, double dt_last, const Counters& c);
+
+ private:
+  void refresh_primitives(double t);  // W from U, ghosts filled for time t; checks the state
+  void fill_ghosts(double t);
+  void rhs_and_update(double t_stage, double dt, double a, double b);
+  [[noreturn]] void fail_bad_state(const char* where);
+
+  SimConfig cfg_;
+  Fields fields_;
+  std::unique_ptr<HaloExchange> halo_;
+  Plate plate_;
+  double t_ = 0, dt_last_ = 0;
+  long step_ = 0;
+  Counters counters_;
+  StepLimits limits_;
+  KernelTimes times_;
+};
+
+// The configured initial state (hydrostatic layer or uniform, seeded perturbation) on the host.
+void initial_state(const SimConfig& cfg, const Grid& grid, Kokkos::View<double****, Kokkos::LayoutRight,
+                   Kokkos::HostSpace> U);
+
+}  // namespace granhydro

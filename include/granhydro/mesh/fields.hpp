@@ -1,0 +1,37 @@
+#pragma once
+// The field arrays. One 4D view per state, U(var, k, j, i), with LayoutRight pinned so that i is
+// the fastest index on every backend (AthenaK/Idefix style); named variable indices.
+#include <string>
+
+#include "granhydro/compat.hpp"
+#include "granhydro/mesh/grid.hpp"
+
+namespace granhydro {
+
+using Array4 = Kokkos::View<double****, Kokkos::LayoutRight, ExecSpace::memory_space>;
+
+// Conserved variables: number (= mass, M = 1) density, momentum, total energy E = n|u|^2/2 + 3nT/2.
+enum Cons : int { IDN = 0, IMX = 1, IMY = 2, IMZ = 3, IEN = 4, kNCons = 5 };
+// Primitive and derived variables, computed by the primitives kernel for every cell and ghost.
+enum Prim : int { PN = 0, PVX = 1, PVY = 2, PVZ = 3, PT = 4, PP = 5, PC = 6, PMU = 7, PLAM = 8, PKAP = 9,
+                  kNPrim = 10 };
+
+struct Fields {
+  Grid grid;
+  Array4 U;     // conserved state, the one the time integrator advances
+  Array4 U0;    // copy at the start of a step (RK stages)
+  Array4 W;     // primitives of U, ghosts filled by the boundary conditions
+  Array4 F[3];  // face fluxes in x, y, z (only active directions are allocated)
+
+  explicit Fields(const Grid& g) : grid(g) {
+    const int NX = g.NX(), NY = g.NY(), NZ = g.NZ();
+    U = Array4("U", int(kNCons), NZ, NY, NX);
+    U0 = Array4("U0", int(kNCons), NZ, NY, NX);
+    W = Array4("W", int(kNPrim), NZ, NY, NX);
+    const char* names[3] = {"Fx", "Fy", "Fz"};
+    for (int d = 0; d < 3; ++d)
+      if (g.active(d)) F[d] = Array4(std::string(names[d]), int(kNCons), NZ, NY, NX);
+  }
+};
+
+}  // namespace granhydro

@@ -1,0 +1,25 @@
+#pragma once
+// Face fluxes. The inviscid part (MUSCL reconstruction + HLL or Rusanov with the granular EOS) is
+// written into Fields::F[dir]; the Navier-Stokes part (stress tensor with mu, lambda and the heat
+// flux -kappa grad T, second-order centred at faces) is added onto the same arrays, so a single
+// divergence updates the cells and the walls are flux boundaries. W's ghosts must be filled.
+#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/mesh/fields.hpp"
+
+namespace granhydro {
+
+struct FluxParams {
+  Granular granular;
+  Limiter limiter = Limiter::mc;
+  Riemann riemann = Riemann::hll;
+  WallConfig walls;
+  bool z_walls = true;   // plate and ceiling present (false: periodic in z)
+  double g_eff = 0.0;    // effective gravity at the stage time (hydrostatic reconstruction in z)
+};
+
+// F[dir] = inviscid flux on every interior face normal to dir.
+void inviscid_flux(const Fields& f, int dir, const FluxParams& p);
+// F[dir] += viscous stress and heat flux on every interior face normal to dir.
+void viscous_flux(const Fields& f, int dir, const FluxParams& p);
+
+}  // namespace granhydro

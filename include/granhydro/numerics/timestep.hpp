@@ -1,0 +1,20 @@
+#pragma once
+// The explicit stability limits of physics-brief §2, reduced over all cells in one parallel_reduce.
+#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/mesh/fields.hpp"
+
+namespace granhydro {
+
+struct StepLimits {
+  double acoustic = 1e300;  // 1 / sum_d (|u_d| + c)/dx_d
+  double viscous = 1e300;   // 1 / (2 D_v sum_d 1/dx_d^2), D_v = (4mu/3 + lambda)/n
+  double thermal = 1e300;   // same with D_T = 2 kappa/(3 n)
+  double cooling = 1e300;   // (3/2) n T / gamma
+  // dt = min(cfl * acoustic, cfl_diffusive * min(viscous, thermal, cooling))
+  double dt(double cfl, double cfl_diffusive) const;
+};
+
+// transport/loss off: those limits stay at 1e300.
+StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss);
+
+}  // namespace granhydro

@@ -1,0 +1,20 @@
+#pragma once
+// The cell update of one (Runge-Kutta) stage: U = a U0 + b (U + dt (-div F + S)), with the sources
+// S evaluated on the stage state: effective gravity on momentum and its work on energy, and the
+// collisional energy loss gamma (the "energy-loss" physics, physics/granular.hpp).
+#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/mesh/fields.hpp"
+
+namespace granhydro {
+
+struct StageParams {
+  double dt = 0;
+  double a = 0, b = 1;        // RK weights: Euler and RK2 stage 1 (0, 1); RK2 stage 2 (1/2, 1/2)
+  double g_eff = 0;           // effective gravity at the stage time
+  bool collisional_loss = true;
+  Granular granular;
+};
+
+void update_stage(const Fields& f, const StageParams& p);
+
+}  // namespace granhydro
