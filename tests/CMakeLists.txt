@@ -21,3 +21,29 @@ granhydro_add_tests(unit_tests unit 120
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/io/tests.cmake)
+
+granhydro_add_tests(verification_tests verification 600
+  verification/test_conservation.cpp
+  verification/test_homogeneous.cpp
+  verification/test_shocks.cpp
+  verification/test_layer.cpp
+  verification/test_shaken.cpp
+)
+
+# Serial and the default backend give the same answer, byte for byte (tests/regression/).
+if(TARGET granhydro_core_serial)
+  add_executable(backend_run_default regression/backend_run.cpp)
+  target_link_libraries(backend_run_default PRIVATE granhydro_core granhydro_warnings)
+  add_executable(backend_run_serial regression/backend_run.cpp)
+  target_link_libraries(backend_run_serial PRIVATE granhydro_core_serial granhydro_warnings)
+  set(_bin ${CMAKE_CURRENT_BINARY_DIR}/backend_run)
+  file(MAKE_DIRECTORY ${_bin})
+  add_test(NAME backend.run_default COMMAND backend_run_default ${_bin}/default.bin)
+  add_test(NAME backend.run_serial COMMAND backend_run_serial ${_bin}/serial.bin)
+  add_test(NAME backend.serial_equals_default
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${_bin}/default.bin ${_bin}/serial.bin)
+  set_tests_properties(backend.run_default PROPERTIES FIXTURES_SETUP backend_runs LABELS regression
+                       ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false")
+  set_tests_properties(backend.run_serial PROPERTIES FIXTURES_SETUP backend_runs LABELS regression)
+  set_tests_properties(backend.serial_equals_default PROPERTIES FIXTURES_REQUIRED backend_runs LABELS regression)
+endif()

@@ -74,7 +74,6 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
   if (theta == 0.0) {
     // Plain MUSCL on (n, u, T), p from the EOS: no inversion needed (x, y, and z off balance).
     s.n = n0 + h * limited_slope(n0 - nm, np - n0, lim);
-    s.p = g.pressure(s.n, s.T);
   } else {
     // An extrapolation below a quarter of the cell pressure means the pressure scale height is
     // not resolved: keep positivity there.
@@ -86,12 +85,10 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
     // Wall faces carry no mass and their outside cell is a mirror: only a loose bound there.
     const double nn = at<D>(W, PN, k, j, i, side < 0 ? 0 : -1);  // the cell across the face
     const double lo = wall ? 0.5 * n0 : dmin(n0, nn), hi = wall ? 2.0 * n0 : dmax(n0, nn);
-    if (s.n < lo || s.n > hi) {
-      s.n = dmin(dmax(s.n, lo), hi);
-      s.p = g.pressure(s.n, s.T);
-    }
+    s.n = dmin(dmax(s.n, lo), hi);
   }
-  s.c = g.sound_speed(s.n, s.T);
+  // p from the EOS in both branches: the inversion reproduces the blended p unless n was bounded.
+  g.pressure_and_sound_speed(s.n, s.T, s.p, s.c);
   return s;
 }
 

@@ -50,14 +50,16 @@ struct ConsToPrim {
       U(IEN, k, j, i) = Enew;
     }
     if (g.volume_fraction(n) > g.nu_cap) cap += 1.0;
-    const Transport t = g.transport(n, T);
+    double p, c;
+    const double g0 = g.pressure_and_sound_speed(n, T, p, c);
+    const Transport t = g.transport_given_g0(n, T, g0);
     W(PN, k, j, i) = n;
     W(PVX, k, j, i) = ux;
     W(PVY, k, j, i) = uy;
     W(PVZ, k, j, i) = uz;
     W(PT, k, j, i) = T;
-    W(PP, k, j, i) = g.pressure(n, T);
-    W(PC, k, j, i) = g.sound_speed(n, T);
+    W(PP, k, j, i) = p;
+    W(PC, k, j, i) = c;
     W(PMU, k, j, i) = t.mu;
     W(PLAM, k, j, i) = t.lambda;
     W(PKAP, k, j, i) = t.kappa;

@@ -93,6 +93,17 @@ struct Granular {
     return number_density(nu);
   }
 
+  // p and c together from one evaluation of g0 (the hot path of the flux kernels); returns g0.
+  KOKKOS_INLINE_FUNCTION double pressure_and_sound_speed(double n, double T, double& p, double& c) const {
+    const double nu = volume_fraction(n);
+    double g, dg;
+    g0_and_slope(nu, g, dg);
+    const double ch = 1.0 + 2.0 * (1.0 + e) * nu * g, dch = 2.0 * (1.0 + e) * (g + nu * dg);
+    p = n * T * ch;
+    c = kmath::sqrt(dmax(T, 0.0) * (ch + (2.0 / 3.0) * ch * ch + nu * dch));
+    return g;
+  }
+
   // Pressure p = n T chi.
   KOKKOS_INLINE_FUNCTION double pressure(double n, double T) const {
     return n * T * chi(volume_fraction(n));
@@ -118,8 +129,11 @@ struct Granular {
   // mu, lambda, kappa together (they share g0). The 1/G terms are written with n/G = 6/(pi s^3 g0),
   // so they stay finite at n = 0.
   KOKKOS_INLINE_FUNCTION Transport transport(double n, double T) const {
+    return transport_given_g0(n, T, g0(volume_fraction(n)));
+  }
+  // The same with g0(nu) already at hand (the primitives kernel evaluates it once per cell).
+  KOKKOS_INLINE_FUNCTION Transport transport_given_g0(double n, double T, double g) const {
     const double nu = volume_fraction(n);
-    const double g = g0(nu);
     const double Gv = nu * g;
     const double s3 = sigma * sigma * sigma;
     const double n_over_G = 6.0 / (kPi * s3 * g);

@@ -1,0 +1,606 @@
+// Tests of io/config_file: round trips, overrides, the accepted TOML syntax, the exact wording of
+// errors, validate() on configs built in code, and that docs/config.md is current.
+// The bad-config corpus (tests/config/bad/) is run by test_bad_configs.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "config_test_paths.hpp"
+#include "granhydro/io/config_file.hpp"
+
+namespace {
+
+using granhydro::ConfigError;
+using granhydro::SimConfig;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The names of the members where a and b differ. Every member is listed here by hand, not taken
+// from the key table, so a member that the table forgets makes the round-trip tests fail.
+std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& b) {
+  std::vector<std::string> d;
+#define GH_SAME(m) \
+  if (!(a.m == b.m)) d.push_back(#m)
+#define GH_SAME_DOUBLE(m) \
+  if (!same_bits(a.m, b.m)) d.push_back(#m)
+  GH_SAME(grid.nx);
+  GH_SAME(grid.ny);
+  GH_SAME(grid.nz);
+  GH_SAME_DOUBLE(grid.Lx);
+  GH_SAME_DOUBLE(grid.Ly);
+  GH_SAME_DOUBLE(grid.Lz);
+  GH_SAME(grid.periodic_z);
+  GH_SAME_DOUBLE(granular.e);
+  GH_SAME_DOUBLE(granular.nu_max);
+  GH_SAME_DOUBLE(granular.nu_cap);
+  GH_SAME_DOUBLE(granular.sigma);
+  GH_SAME_DOUBLE(granular.ell_max);
+  GH_SAME_DOUBLE(drive.Gamma);
+  GH_SAME_DOUBLE(drive.fstar);
+  GH_SAME_DOUBLE(drive.H);
+  GH_SAME_DOUBLE(drive.g);
+  GH_SAME(walls.slip);
+  GH_SAME(walls.thermal);
+  GH_SAME_DOUBLE(walls.e_wall);
+  GH_SAME_DOUBLE(floors.nu_floor);
+  GH_SAME_DOUBLE(floors.T_floor);
+  GH_SAME(numerics.integrator);
+  GH_SAME(numerics.limiter);
+  GH_SAME(numerics.riemann);
+  GH_SAME(numerics.transport);
+  GH_SAME(numerics.collisional_loss);
+  GH_SAME_DOUBLE(numerics.cfl);
+  GH_SAME_DOUBLE(numerics.cfl_diffusive);
+  GH_SAME_DOUBLE(numerics.dt_growth);
+  GH_SAME_DOUBLE(numerics.dt_min);
+  GH_SAME_DOUBLE(numerics.dt_max);
+  GH_SAME(init.profile);
+  GH_SAME_DOUBLE(init.T0);
+  GH_SAME_DOUBLE(init.nu0);
+  GH_SAME_DOUBLE(init.perturbation);
+  GH_SAME(init.seed);
+  GH_SAME_DOUBLE(run.cycles);
+  GH_SAME_DOUBLE(run.t_end);
+  GH_SAME(run.max_steps);
+  GH_SAME(output.dir);
+  GH_SAME_DOUBLE(output.snapshot_phase);
+  GH_SAME_DOUBLE(output.snapshot_from);
+  GH_SAME_DOUBLE(output.snapshot_to);
+  GH_SAME(output.snapshot_steps);
+  GH_SAME(output.history_steps);
+  GH_SAME_DOUBLE(output.checkpoint_cycles);
+  GH_SAME_DOUBLE(output.wall_limit_s);
+  GH_SAME_DOUBLE(output.progress_s);
+#undef GH_SAME
+#undef GH_SAME_DOUBLE
+  return d;
+}
+constexpr std::size_t kMembers = 48;
+
+// A valid config in which every member differs from the default, with values that are hard to
+// print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
+SimConfig every_member_changed() {
+  using namespace granhydro;
+  SimConfig c;
+  c.grid.nx = 64;
+  c.grid.ny = 3;
+  c.grid.nz = 100000;
+  c.grid.Lx = 64.5;
+  c.grid.Ly = 0.1 + 0.2;
+  c.grid.Lz = 1.0 / 3.0;
+  c.grid.periodic_z = true;
+  c.granular.e = 1.0;
+  c.granular.nu_max = 0.64;
+  c.granular.nu_cap = 0.6399999999999999;
+  c.granular.sigma = 1.5;
+  c.granular.ell_max = 0.0;
+  c.drive.Gamma = 0.0;
+  c.drive.fstar = 0.5;
+  c.drive.H = 1e15;  // the first value printed in exponent form
+  c.drive.g = 0.0;
+  c.walls.slip = WallSlip::free_slip;
+  c.walls.thermal = WallThermal::inelastic;
+  c.walls.e_wall = 0.95;
+  c.floors.nu_floor = 1e-9;
+  c.floors.T_floor = 5e-324;  // the smallest subnormal
+  c.numerics.integrator = Integrator::euler;
+  c.numerics.limiter = Limiter::minmod;
+  c.numerics.riemann = Riemann::rusanov;
+  c.numerics.transport = false;
+  c.numerics.collisional_loss = false;
+  c.numerics.cfl = 1.0;
+  c.numerics.cfl_diffusive = 0.25;
+  c.numerics.dt_growth = 10.0;
+  c.numerics.dt_min = 1.2345678901234567e-12;
+  c.numerics.dt_max = 0.05;
+  c.init.profile = InitProfile::uniform;
+  c.init.T0 = 2.5;
+  c.init.nu0 = 0.3;
+  c.init.perturbation = 0.0;
+  c.init.seed = std::uint64_t(std::numeric_limits<std::int64_t>::max());
+  c.run.cycles = 2.75;
+  c.run.t_end = 123.456;
+  c.run.max_steps = 1000000000000L;
+  c.output.dir = "out/a \"quoted\" \\ dir\t\xC3\xA9\x01#x";
+  c.output.snapshot_phase = 0.05;
+  c.output.snapshot_from = 3.0;
+  c.output.snapshot_to = 7.5;
+  c.output.snapshot_steps = 10;
+  c.output.history_steps = 0;
+  c.output.checkpoint_cycles = 0.5;
+  c.output.wall_limit_s = 3600.0;
+  c.output.progress_s = 0.25;
+  return c;
+}
+
+// The message of the ConfigError that f throws; fails the test if it throws nothing.
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError was thrown";
+  return "";
+}
+
+std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return error_of([&] { granhydro::parse_config_text(text, "x.toml", overrides); });
+}
+
+SimConfig parse(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return granhydro::parse_config_text(text, "x.toml", overrides);
+}
+
+// ---- round trips -------------------------------------------------------------------------
+
+TEST(ConfigRoundTrip, EmptyTextGivesDefaults) {
+  EXPECT_EQ(differing_members(parse(""), SimConfig{}), std::vector<std::string>{});
+  EXPECT_EQ(differing_members(parse("# only a comment\n\n[grid]\n"), SimConfig{}),
+            std::vector<std::string>{});
+}
+
+TEST(ConfigRoundTrip, TestConfigChangesEveryMember) {
+  // Guards the next test: it only proves something if no member keeps its default.
+  EXPECT_EQ(differing_members(SimConfig{}, every_member_changed()).size(), kMembers);
+  EXPECT_NO_THROW(granhydro::validate(every_member_changed()));
+}
+
+TEST(ConfigRoundTrip, DefaultsSurviveToToml) {
+  const SimConfig c{};
+  EXPECT_EQ(differing_members(parse(granhydro::to_toml(c)), c), std::vector<std::string>{});
+}
+
+TEST(ConfigRoundTrip, EveryMemberChangedSurvivesToTomlBitForBit) {
+  const SimConfig c = every_member_changed();
+  const std::string text = granhydro::to_toml(c);
+  EXPECT_EQ(differing_members(parse(text), c), std::vector<std::string>{}) << text;
+  EXPECT_EQ(granhydro::to_toml(parse(text)), text);
+}
+
+TEST(ConfigRoundTrip, ToTomlWritesEveryKeyAsToml) {
+  const std::string t = granhydro::to_toml(SimConfig{});
+  EXPECT_NE(t.find("\n[grid]\nnx = 168\nny = 1\nnz = 160\nLx = 168.0\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("\nell_max = 10.0\n"), std::string::npos);
+  EXPECT_NE(t.find("\nnu_floor = 1e-06\n"), std::string::npos);
+  EXPECT_NE(t.find("\nsnapshot_to = 1e+30\n"), std::string::npos);
+  EXPECT_NE(t.find("\nslip = \"no_slip\"\n"), std::string::npos);
+  EXPECT_NE(t.find("\nintegrator = \"rk2\"\n"), std::string::npos);
+  EXPECT_NE(t.find("\ntransport = true\n"), std::string::npos);
+  EXPECT_NE(t.find("\ncfl = 0.4\n"), std::string::npos);
+  EXPECT_NE(t.find("\ndir = \"out/run\"\n"), std::string::npos);
+  EXPECT_NE(t.find("\nseed = 1\n"), std::string::npos);
+  std::size_t assignments = 0, headers = 0;
+  std::istringstream in(t);
+  for (std::string line; std::getline(in, line);) {
+    assignments += line.find(" = ") != std::string::npos;
+    headers += !line.empty() && line[0] == '[';
+  }
+  EXPECT_EQ(assignments, kMembers);
+  EXPECT_EQ(headers, 9u);
+}
+
+TEST(ConfigRoundTrip, StringEscapesAreWrittenAsToml) {
+  SimConfig c;
+  c.output.dir = "a\"b\\c\n\x7f";
+  const std::string t = granhydro::to_toml(c);
+  EXPECT_NE(t.find("dir = \"a\\\"b\\\\c\\n\\u007F\"\n"), std::string::npos) << t;
+  EXPECT_EQ(parse(t).output.dir, c.output.dir);
+}
+
+// ---- accepted syntax ---------------------------------------------------------------------
+
+TEST(ConfigParse, IntegerIsAcceptedForAFloatKey) {
+  const SimConfig c = parse("[grid]\nLx = 168\nLz = 40\n[drive]\nGamma = 0\n[run]\nt_end = 1_000\n");
+  EXPECT_EQ(c.grid.Lx, 168.0);
+  EXPECT_EQ(c.grid.Lz, 40.0);
+  EXPECT_EQ(c.drive.Gamma, 0.0);
+  EXPECT_EQ(c.run.t_end, 1000.0);
+}
+
+TEST(ConfigParse, EveryEnumValue) {
+  using namespace granhydro;
+  EXPECT_EQ(parse("[numerics]\nintegrator = \"euler\"").numerics.integrator, Integrator::euler);
+  EXPECT_EQ(parse("[numerics]\nintegrator = \"rk2\"").numerics.integrator, Integrator::rk2);
+  EXPECT_EQ(parse("[numerics]\nlimiter = \"minmod\"").numerics.limiter, Limiter::minmod);
+  EXPECT_EQ(parse("[numerics]\nlimiter = \"mc\"").numerics.limiter, Limiter::mc);
+  EXPECT_EQ(parse("[numerics]\nriemann = \"hll\"").numerics.riemann, Riemann::hll);
+  EXPECT_EQ(parse("[numerics]\nriemann = \"rusanov\"").numerics.riemann, Riemann::rusanov);
+  EXPECT_EQ(parse("[walls]\nslip = \"no_slip\"").walls.slip, WallSlip::no_slip);
+  EXPECT_EQ(parse("[walls]\nslip = \"free_slip\"").walls.slip, WallSlip::free_slip);
+  EXPECT_EQ(parse("[walls]\nthermal = \"adiabatic\"").walls.thermal, WallThermal::adiabatic);
+  EXPECT_EQ(parse("[walls]\nthermal = \"inelastic\"").walls.thermal, WallThermal::inelastic);
+  EXPECT_EQ(parse("[init]\nprofile = \"hydrostatic\"").init.profile, InitProfile::hydrostatic);
+  EXPECT_EQ(parse("[init]\nprofile = \"uniform\"").init.profile, InitProfile::uniform);
+  // The defaults are not what the last parse of each key set, so the checks above are not vacuous.
+  EXPECT_EQ(parse("[numerics]\nintegrator = \"euler\"\nlimiter = \"minmod\"\nriemann = \"rusanov\"")
+                .numerics.riemann,
+            Riemann::rusanov);
+}
+
+TEST(ConfigParse, BooleansAndIntegers) {
+  const SimConfig c = parse(
+      "[grid]\nperiodic_z = true\nnx = +12\n[numerics]\ntransport = false\n"
+      "[init]\nseed = 9_223_372_036_854_775_807\n[run]\nmax_steps = 0\n");
+  EXPECT_TRUE(c.grid.periodic_z);
+  EXPECT_EQ(c.grid.nx, 12);
+  EXPECT_FALSE(c.numerics.transport);
+  EXPECT_EQ(c.init.seed, 9223372036854775807ULL);
+  EXPECT_EQ(c.run.max_steps, 0);
+}
+
+TEST(ConfigParse, FloatSpellings) {
+  const SimConfig c = parse(
+      "[numerics]\ndt_min = 1e-6\ndt_max = 2.5E+1\ncfl = 0.5\ncfl_diffusive = 1_0e-1\n"
+      "[drive]\ng = -0.0\n");
+  EXPECT_EQ(c.numerics.dt_min, 1e-6);
+  EXPECT_EQ(c.numerics.dt_max, 25.0);
+  EXPECT_EQ(c.numerics.cfl, 0.5);
+  EXPECT_EQ(c.numerics.cfl_diffusive, 1.0);
+  EXPECT_TRUE(std::signbit(c.drive.g));  // -0.0 is >= 0, and kept as written
+}
+
+TEST(ConfigParse, FloatSpellingsTomlForbids) {
+  // "5." is not TOML (digits must follow the point); nor are ".5", leading zeros or "1e".
+  EXPECT_EQ(parse_error("[drive]\nH = 5.\n"), "x.toml:2: drive.H = 5.: not a valid TOML number");
+  EXPECT_EQ(parse_error("[drive]\nH = .5\n"), "x.toml:2: drive.H = .5: not a valid TOML number");
+  EXPECT_EQ(parse_error("[grid]\nnx = 032\n"), "x.toml:2: grid.nx = 032: not a valid TOML number");
+  EXPECT_EQ(parse_error("[drive]\nH = 1e\n"), "x.toml:2: drive.H = 1e: not a valid TOML number");
+  EXPECT_EQ(parse_error("[drive]\nH = 1__0\n"), "x.toml:2: drive.H = 1__0: not a valid TOML number");
+}
+
+TEST(ConfigParse, CommentsWhitespaceLineEndings) {
+  const std::string text =
+      "\xEF\xBB\xBF# a UTF-8 byte order mark, then a comment\r\n"
+      "\r\n"
+      "  [ grid ]   # header comment\r\n"
+      "\tnx=32# no spaces\r\n"
+      "  Lx   =\t64.0   \r\n"
+      "[output]\n"
+      "dir = \"out/#not a comment\" # a comment\n"
+      "   # indented comment\n";
+  const SimConfig c = parse(text);
+  EXPECT_EQ(c.grid.nx, 32);
+  EXPECT_EQ(c.grid.Lx, 64.0);
+  EXPECT_EQ(c.output.dir, "out/#not a comment");
+}
+
+TEST(ConfigParse, StringEscapes) {
+  EXPECT_EQ(parse("[output]\ndir = \"a\\\"b\\\\c\\td\\u00E9\\U0001F600\"").output.dir,
+            "a\"b\\c\td\xC3\xA9\xF0\x9F\x98\x80");
+}
+
+// ---- messages ----------------------------------------------------------------------------
+
+TEST(ConfigMessages, OutOfRangeNamesFileLineKeyAndRange) {
+  EXPECT_EQ(parse_error("[grid]\n\nnx = -3\n"),
+            "x.toml:3: grid.nx = -3 is out of range: must be an integer in [1, 100000]");
+  EXPECT_EQ(parse_error("[granular]\ne = 0\n"),
+            "x.toml:2: granular.e = 0 is out of range: must be a number in (0, 1]");
+  EXPECT_EQ(parse_error("[drive]\nGamma = -0.5 # negative\n"),
+            "x.toml:2: drive.Gamma = -0.5 is out of range: must be a number >= 0");
+  EXPECT_EQ(parse_error("[grid]\nLx = inf\n"),
+            "x.toml:2: grid.Lx = inf is out of range: must be a finite number > 0");
+  EXPECT_EQ(parse_error("[grid]\nLx = nan\n"),
+            "x.toml:2: grid.Lx = nan is out of range: must be a finite number > 0");
+}
+
+TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
+  EXPECT_EQ(
+      parse_error("[grid]\nnxx = 3\n"),
+      "x.toml:2: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
+      "periodic_z)");
+  EXPECT_EQ(
+      parse_error("[grid]\ne = 0.5\n"),
+      "x.toml:2: unknown key 'grid.e' ('e' is a key of [granular]; keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
+      "periodic_z)");
+  EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
+            "x.toml:1: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
+            "floors, "
+            "numerics, init, run, output)");
+  EXPECT_EQ(
+      parse_error("[plotting]\n"),
+      "x.toml:1: unknown section [plotting] (sections: grid, granular, drive, walls, floors, numerics, init, "
+      "run, output)");
+}
+
+TEST(ConfigMessages, WrongTypes) {
+  EXPECT_EQ(parse_error("[grid]\nnx = 32.0\n"),
+            "x.toml:2: grid.nx = 32.0: must be an integer in [1, 100000] (got a float)");
+  EXPECT_EQ(parse_error("[grid]\nLx = \"168\"\n"),
+            "x.toml:2: grid.Lx = \"168\": must be a number > 0 (got a string)");
+  EXPECT_EQ(parse_error("[drive]\nGamma = true\n"),
+            "x.toml:2: drive.Gamma = true: must be a number >= 0 (got a boolean)");
+  EXPECT_EQ(parse_error("[numerics]\ntransport = 1\n"),
+            "x.toml:2: numerics.transport = 1: must be true or false (got an integer)");
+  EXPECT_EQ(parse_error("[numerics]\ntransport = True\n"),
+            "x.toml:2: numerics.transport = True: must be true or false (got a bare word)");
+  EXPECT_EQ(
+      parse_error("[walls]\nslip = free_slip\n"),
+      "x.toml:2: walls.slip = free_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
+      "double quotes: \"free_slip\")");
+  EXPECT_EQ(parse_error("[walls]\nslip = 1\n"),
+            "x.toml:2: walls.slip = 1: must be one of \"no_slip\", \"free_slip\" (got an integer)");
+}
+
+TEST(ConfigMessages, EnumsAndStrings) {
+  EXPECT_EQ(parse_error("[walls]\nslip = \"sticky\"\n"),
+            "x.toml:2: walls.slip = \"sticky\": must be one of \"no_slip\", \"free_slip\"");
+  EXPECT_EQ(parse_error("[numerics]\nintegrator = \"RK2\"\n"),
+            "x.toml:2: numerics.integrator = \"RK2\": must be one of \"euler\", \"rk2\"");
+  EXPECT_EQ(parse_error("[output]\ndir = \"\"\n"), "x.toml:2: output.dir = \"\": must be a non-empty string");
+  EXPECT_EQ(parse_error("[output]\ndir = \"out/run\n"),
+            "x.toml:2: output.dir = \"out/run: unterminated string (no closing \")");
+  EXPECT_EQ(parse_error("[output]\ndir = 'out'\n"),
+            "x.toml:2: output.dir = 'out': literal strings ('...') are not supported; use double quotes");
+  EXPECT_EQ(parse_error("[output]\ndir = \"a\\qb\"\n"),
+            "x.toml:2: output.dir = \"a\\qb\": invalid escape \\q in string");
+}
+
+TEST(ConfigMessages, StructureErrors) {
+  EXPECT_EQ(
+      parse_error("nx = 3\n[grid]\n"),
+      "x.toml:1: key 'nx' is outside any section (it belongs in [grid]); put it under a [section] header");
+  EXPECT_EQ(parse_error("[grid]\nnx = 3\nnx = 4\n"), "x.toml:3: grid.nx is set twice (first at x.toml:2)");
+  EXPECT_EQ(parse_error("[grid]\n[drive]\n[grid]\n"),
+            "x.toml:3: section [grid] appears twice (first at line 1)");
+  EXPECT_EQ(parse_error("[grid]\nnx 32\n"),
+            "x.toml:2: cannot parse line in [grid]: expected 'key = value', got 'nx 32'");
+  EXPECT_EQ(parse_error("[grid]\nnx =\n"), "x.toml:2: grid.nx: missing value after '='");
+  EXPECT_EQ(parse_error("[grid]\nnx = 3 4\n"), "x.toml:2: grid.nx = 3: unexpected text after the value: '4'");
+  EXPECT_EQ(parse_error("[grid]\nnx = [1, 2]\n"), "x.toml:2: grid.nx = [1, 2]: arrays are not supported");
+  EXPECT_EQ(parse_error("[grid.sub]\n"),
+            "x.toml:1: nested tables are not supported: [grid.sub] (sections: grid, granular, drive, walls, "
+            "floors, "
+            "numerics, init, run, output)");
+  EXPECT_EQ(parse_error("[[grid]]\n"), "x.toml:1: arrays of tables are not supported: [[grid]]");
+  EXPECT_EQ(parse_error("[grid\n"), "x.toml:1: unterminated section header '[grid'");
+  EXPECT_EQ(parse_error("[grid]\nsub.nx = 3\n"),
+            "x.toml:2: dotted keys are not supported in [grid]: 'sub.nx'");
+}
+
+TEST(ConfigMessages, ChecksAcrossKeysBlameTheLaterSetting) {
+  // nu_cap is set after nu_max: the nu_cap line made the pair inconsistent.
+  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\nnu_cap = 0.61\n"),
+            "x.toml:3: granular.nu_cap = 0.61 is out of range: must be a number in (0, granular.nu_max); "
+            "granular.nu_max = 0.6 (x.toml:2)");
+  // Only nu_max is set: blame its line, and say that nu_cap is the default.
+  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\n"),
+            "x.toml:2: granular.nu_cap = 0.645 (default) is out of range: must be a number in (0, "
+            "granular.nu_max); "
+            "granular.nu_max = 0.6");
+  EXPECT_EQ(parse_error("[numerics]\ndt_max = 1e-3\ndt_min = 1e-2\n"),
+            "x.toml:3: numerics.dt_max = 1e-3 is out of range: must be a number > numerics.dt_min; "
+            "numerics.dt_min = 1e-2");
+  EXPECT_EQ(parse_error("[output]\nsnapshot_from = 5\nsnapshot_to = 5\n"),
+            "x.toml:3: output.snapshot_to = 5 is out of range: must be a number > output.snapshot_from; "
+            "output.snapshot_from = 5 (x.toml:2)");
+  EXPECT_EQ(parse_error("[init]\nnu0 = 0.65\n"),
+            "x.toml:2: init.nu0 = 0.65 is out of range: must be a number in (0, granular.nu_max); "
+            "granular.nu_max = 0.65 (default)");
+}
+
+// ---- overrides ---------------------------------------------------------------------------
+
+TEST(ConfigOverrides, AppliedInOrderAndOverTheFile) {
+  const std::string file = "[grid]\nnx = 32\nLx = 32\n[drive]\nGamma = 3.0\n";
+  const SimConfig c = parse(file, {"grid.nx=64", "drive.Gamma = 1.5", "grid.nx=128", "numerics.cfl=0.25"});
+  EXPECT_EQ(c.grid.nx, 128);   // the last of two overrides
+  EXPECT_EQ(c.grid.Lx, 32.0);  // the file, untouched
+  EXPECT_EQ(c.drive.Gamma, 1.5);
+  EXPECT_EQ(c.numerics.cfl, 0.25);  // a key the file does not set
+  EXPECT_EQ(c.grid.nz, 160);        // the default
+}
+
+TEST(ConfigOverrides, StringsQuotedOrBare) {
+  using namespace granhydro;
+  EXPECT_EQ(parse("", {"walls.slip=free_slip"}).walls.slip, WallSlip::free_slip);
+  EXPECT_EQ(parse("", {"walls.slip=\"free_slip\""}).walls.slip, WallSlip::free_slip);
+  EXPECT_EQ(parse("", {"output.dir=out/my run #1"}).output.dir, "out/my run #1");
+  EXPECT_EQ(parse("", {"output.dir=\"out/q\\\"\""}).output.dir, "out/q\"");
+  EXPECT_EQ(parse("", {"numerics.transport=false"}).numerics.transport, false);
+  EXPECT_EQ(parse("", {"grid.Lx=12"}).grid.Lx, 12.0);
+}
+
+TEST(ConfigOverrides, CanRepairAPairThatTheFileBreaks) {
+  // The checks across keys run after all overrides.
+  const SimConfig c = parse("[granular]\nnu_max = 0.6\n", {"granular.nu_cap=0.59"});
+  EXPECT_EQ(c.granular.nu_cap, 0.59);
+}
+
+TEST(ConfigOverrides, BadOverridesNameTheOverride) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"grid.nx", "--set grid.nx: expected section.key=value, e.g. --set grid.nx=64"},
+      {"nx=3", "--set nx=3: expected section.key=value, e.g. --set grid.nx=64"},
+      {"a.b.c=1", "--set a.b.c=1: expected section.key=value, e.g. --set grid.nx=64"},
+      {".nx=1", "--set .nx=1: expected section.key=value, e.g. --set grid.nx=64"},
+      {"grid.nxx=3",
+       "--set grid.nxx=3: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, "
+       "Ly, Lz, "
+       "periodic_z)"},
+      {"gird.nx=3",
+       "--set gird.nx=3: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, "
+       "walls, floors, numerics, init, run, output)"},
+      {"grid.nx=abc",
+       "--set grid.nx=abc: grid.nx = abc: must be an integer in [1, 100000] (got a bare word)"},
+      {"grid.nx=3.5", "--set grid.nx=3.5: grid.nx = 3.5: must be an integer in [1, 100000] (got a float)"},
+      {"grid.nx=0", "--set grid.nx=0: grid.nx = 0 is out of range: must be an integer in [1, 100000]"},
+      {"grid.nx=", "--set grid.nx=: grid.nx: missing value after '='"},
+      {"grid.nx=3 4", "--set grid.nx=3 4: grid.nx = 3: unexpected text after the value: '4'"},
+      {"grid.Lx=\"3\"", "--set grid.Lx=\"3\": grid.Lx = \"3\": must be a number > 0 (got a string)"},
+      {"walls.slip=sticky",
+       "--set walls.slip=sticky: walls.slip = sticky: must be one of \"no_slip\", \"free_slip\""},
+      {"numerics.transport=yes",
+       "--set numerics.transport=yes: numerics.transport = yes: must be true or false (got a bare word)"},
+      {"output.dir=", "--set output.dir=: output.dir = : must be a non-empty string"},
+      {"granular.e=1.5",
+       "--set granular.e=1.5: granular.e = 1.5 is out of range: must be a number in (0, 1]"},
+  };
+  for (const auto& [override_text, expected] : cases)
+    EXPECT_EQ(parse_error("", {override_text}), expected) << "--set " << override_text;
+}
+
+TEST(ConfigOverrides, ChecksAcrossKeysBlameTheOverride) {
+  EXPECT_EQ(parse_error("[granular]\nnu_cap = 0.5\n", {"granular.nu_max=0.45"}),
+            "--set granular.nu_max=0.45: granular.nu_cap = 0.5 is out of range: must be a number in (0, "
+            "granular.nu_max); granular.nu_max = 0.45");
+  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.45\n", {"granular.nu_cap=0.5"}),
+            "--set granular.nu_cap=0.5: granular.nu_cap = 0.5 is out of range: must be a number in (0, "
+            "granular.nu_max); granular.nu_max = 0.45 (x.toml:2)");
+}
+
+// ---- files -------------------------------------------------------------------------------
+
+TEST(ConfigFile, MissingFileSaysWhy) {
+  EXPECT_EQ(error_of([] { granhydro::parse_config_file("/nonexistent/dir/x.toml"); }),
+            "cannot read config file /nonexistent/dir/x.toml: No such file or directory");
+}
+
+TEST(ConfigFile, DirectoryIsNotAConfigFile) {
+  EXPECT_EQ(error_of([] { granhydro::parse_config_file(granhydro_test::bad_config_dir()); }),
+            std::string("cannot read config file ") + granhydro_test::bad_config_dir() + ": Is a directory");
+}
+
+TEST(ConfigFile, ReadsTheFileThenTheOverrides) {
+  const std::string path = ::testing::TempDir() + "granhydro_config_test.toml";
+  const SimConfig written = every_member_changed();
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << granhydro::to_toml(written);
+  }
+  const SimConfig read = granhydro::parse_config_file(path);
+  EXPECT_EQ(differing_members(read, written), std::vector<std::string>{});
+  const SimConfig overridden = granhydro::parse_config_file(path, {"grid.nx=7", "output.dir=elsewhere"});
+  EXPECT_EQ(differing_members(overridden, written), (std::vector<std::string>{"grid.nx", "output.dir"}));
+  EXPECT_EQ(overridden.grid.nx, 7);
+  EXPECT_EQ(overridden.output.dir, "elsewhere");
+  // Errors in a file name the path and line.
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[grid]\n# comment\nnz = 0\n";
+  }
+  EXPECT_EQ(error_of([&] { granhydro::parse_config_file(path); }),
+            path + ":3: grid.nz = 0 is out of range: must be an integer in [1, 100000]");
+  std::remove(path.c_str());
+}
+
+// ---- validate() on configs built in code -------------------------------------------------
+
+TEST(ConfigValidate, AcceptsTheDefaults) { EXPECT_NO_THROW(granhydro::validate(SimConfig{})); }
+
+TEST(ConfigValidate, RejectsBadMembers) {
+  using namespace granhydro;
+  const std::vector<std::pair<std::function<void(SimConfig&)>, std::string>> cases = {
+      {[](SimConfig& c) { c.grid.nx = 0; }, "grid.nx = 0 is out of range: must be an integer in [1, 100000]"},
+      {[](SimConfig& c) { c.grid.Lx = std::nan(""); },
+       "grid.Lx = nan is out of range: must be a finite number > 0"},
+      {[](SimConfig& c) { c.granular.e = 1.25; },
+       "granular.e = 1.25 is out of range: must be a number in (0, 1]"},
+      {[](SimConfig& c) { c.walls.slip = static_cast<WallSlip>(7); },
+       "walls.slip holds an invalid enum value (7): must be one of \"no_slip\", \"free_slip\""},
+      {[](SimConfig& c) { c.output.dir.clear(); }, "output.dir = \"\": must be a non-empty string"},
+      {[](SimConfig& c) { c.granular.nu_cap = 0.7; },
+       "granular.nu_cap = 0.7 is out of range: must be a number in (0, granular.nu_max); granular.nu_max = "
+       "0.65"},
+      {[](SimConfig& c) { c.numerics.dt_max = 1e-11; },
+       "numerics.dt_max = 1e-11 is out of range: must be a number > numerics.dt_min; numerics.dt_min = "
+       "1e-10"},
+      {[](SimConfig& c) { c.output.snapshot_to = 0.0; },
+       "output.snapshot_to = 0.0 is out of range: must be a number > output.snapshot_from; "
+       "output.snapshot_from = 0.0"},
+      {[](SimConfig& c) { c.init.seed = std::numeric_limits<std::uint64_t>::max(); },
+       "init.seed = 18446744073709551615 is out of range: must be an integer >= 0 (and a 64-bit signed "
+       "integer)"},
+      {[](SimConfig& c) { c.output.history_steps = -1; },
+       "output.history_steps = -1 is out of range: must be an integer >= 0"},
+  };
+  for (const auto& [change, expected] : cases) {
+    SimConfig c;
+    change(c);
+    EXPECT_EQ(error_of([&] { validate(c); }), expected);
+  }
+}
+
+// ---- docs/config.md ----------------------------------------------------------------------
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ConfigDocs, FileIsTheGeneratedReference) {
+  const std::string md = granhydro::config_reference_markdown();
+  const std::string file = read_all(granhydro_test::config_doc_path());
+  ASSERT_FALSE(file.empty()) << granhydro_test::config_doc_path() << " is missing or empty";
+  EXPECT_TRUE(file == md) << granhydro_test::config_doc_path()
+                          << " is out of date: cmake --build --preset openmp --target config_doc_update";
+}
+
+// Each "key = value" of to_toml(defaults) is a table row of its section with that default.
+TEST(ConfigDocs, EveryKeyHasARowWithItsDefault) {
+  const std::string md = granhydro::config_reference_markdown();
+  std::istringstream in(granhydro::to_toml(SimConfig{}));
+  std::size_t rows = 0;
+  std::size_t section_at = std::string::npos;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') {
+      section_at = md.find("\n## " + line + "\n");
+      ASSERT_NE(section_at, std::string::npos) << line;
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    const std::string row_start = "\n| `" + line.substr(0, eq) + "` | ";
+    const auto row = md.find(row_start, section_at);
+    ASSERT_NE(row, std::string::npos) << line;
+    const std::string row_text = md.substr(row + 1, md.find('\n', row + 1) - row - 1);
+    EXPECT_NE(row_text.find("| `" + line.substr(eq + 3) + "` |"), std::string::npos) << row_text;
+    ++rows;
+  }
+  EXPECT_EQ(rows, kMembers);
+}
+
+TEST(ConfigDocs, RowsShowTypesAndRanges) {
+  const std::string md = granhydro::config_reference_markdown();
+  EXPECT_NE(md.find("| `nx` | integer | `168` | [1, 100000] | cells |"), std::string::npos);
+  EXPECT_NE(md.find("| `e` | float | `0.7` | (0, 1] | - |"), std::string::npos);
+  EXPECT_NE(md.find("| `nu_cap` | float | `0.645` | (0, granular.nu_max) | - |"), std::string::npos);
+  EXPECT_NE(md.find("| `slip` | string | `\"no_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| `transport` | boolean | `true` | `true`, `false` | - |"), std::string::npos);
+  EXPECT_NE(md.find("| `dt_max` | float | `1.0` | > numerics.dt_min | t0 |"), std::string::npos);
+  EXPECT_NE(md.find("| `seed` | integer | `1` | >= 0 (at most 2^63 - 1) | - |"), std::string::npos);
+}
+
+}  // namespace
