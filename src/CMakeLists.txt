@@ -10,6 +10,7 @@ set(GRANHYDRO_CORE_SOURCES
   boundary/halo.cpp
   boundary/walls.cpp
   diagnostics/totals.cpp
+  diagnostics/snapshot_fields.cpp
   driver/initial_state.cpp
   driver/simulation.cpp
   version_info.cpp
@@ -17,6 +18,8 @@ set(GRANHYDRO_CORE_SOURCES
   io/snapshot.cpp
   io/checkpoint.cpp
   io/hdf5_util.cpp
+  io/history.cpp
+  driver/run.cpp
 )
 list(TRANSFORM GRANHYDRO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 

@@ -47,3 +47,15 @@ if(TARGET granhydro_core_serial)
   set_tests_properties(backend.run_serial PROPERTIES FIXTURES_SETUP backend_runs LABELS regression)
   set_tests_properties(backend.serial_equals_default PROPERTIES FIXTURES_REQUIRED backend_runs LABELS regression)
 endif()
+
+# The program as users run it: restarts, output folders, bad configs on the command line, kills.
+granhydro_add_tests(regression_tests regression 300
+  regression/test_restart.cpp
+)
+add_test(NAME cli.bad_configs_exit_2_and_write_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_bad_configs.sh $<TARGET_FILE:granhydro>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)
+add_test(NAME cli.sigkill_during_checkpoints_then_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/kill_restart.sh $<TARGET_FILE:granhydro>)
+set_tests_properties(cli.bad_configs_exit_2_and_write_nothing cli.sigkill_during_checkpoints_then_restart
+                     PROPERTIES LABELS regression TIMEOUT 300)

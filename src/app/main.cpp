@@ -1,4 +1,6 @@
 // granhydro command-line front end. Subcommands:
+//   run CONFIG.toml [--set section.key=value ...] [--overwrite] | run --restart CHECKPOINT.h5
+//   check CONFIG.toml [--set ...]   validate and print the resolved configuration
 //   eos-table   the equation of state and transport coefficients over nu (CSV and a printed table)
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "granhydro/driver/run.hpp"
 #include "granhydro/physics/eos_table.hpp"
 #include "granhydro/version_info.hpp"
 
@@ -44,6 +47,20 @@ int main(int argc, char** argv) {
   bool show_version = false;
   app.add_flag("--version", show_version, "Print version, git commit, Kokkos version and backends");
 
+  granhydro::RunOptions run;
+  auto* cmd_run = app.add_subcommand("run", "Run a simulation from a TOML config, or continue one from a checkpoint");
+  cmd_run->add_option("config", run.config_path, "TOML configuration file");
+  cmd_run->add_option("--set", run.overrides, "override a key: section.key=value (repeatable)");
+  cmd_run->add_option("--restart", run.restart_path, "continue from this checkpoint (its config is used)");
+  cmd_run->add_flag("--overwrite", run.overwrite, "replace the run in an existing, non-empty output folder");
+  cmd_run->add_flag("--quiet", run.quiet, "no progress lines");
+
+  std::string check_path;
+  std::vector<std::string> check_overrides;
+  auto* cmd_check = app.add_subcommand("check", "Validate a config and print it fully resolved; runs nothing");
+  cmd_check->add_option("config", check_path, "TOML configuration file")->required();
+  cmd_check->add_option("--set", check_overrides, "override a key: section.key=value (repeatable)");
+
   EosOptions eos;
   auto* cmd_eos = app.add_subcommand("eos-table", "Tabulate p, c, mu, lambda, kappa, gamma, ell over nu");
   cmd_eos->add_option("--e", eos.e, "restitution coefficient")->check(CLI::Range(0.0, 1.0));
@@ -63,7 +80,13 @@ int main(int argc, char** argv) {
     std::printf("%s\n", granhydro::version_string().c_str());
     return 0;
   }
+  if (*cmd_check) return granhydro::check_program(check_path, check_overrides);
+  if (*cmd_run && run.config_path.empty() == run.restart_path.empty()) {
+    std::fprintf(stderr, "granhydro: error: run needs either CONFIG.toml or --restart CHECKPOINT.h5, not both\n");
+    return 2;
+  }
   Kokkos::ScopeGuard guard(argc, argv);
+  if (*cmd_run) return granhydro::run_program(run);
   if (*cmd_eos) return run_eos_table(eos);
   std::printf("%s\n", app.help().c_str());
   return 0;

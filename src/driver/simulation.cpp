@@ -113,13 +113,19 @@ double Simulation::step(double dt_cap) {
   return dt;
 }
 
-void Simulation::advance_to(double t) {
-  while (t_ < t) {
-    const double remaining = t - t_;
-    // land exactly: take the remainder when it is within a few ulps of a step
-    const double dt = step(remaining);
-    if (dt >= remaining * (1 - 1e-12)) t_ = t;
+bool Simulation::step_towards(double t) {
+  const double remaining = t - t_;
+  const double dt = step(remaining);
+  // land exactly: the step took the whole remainder (up to round-off in t_ + dt)
+  if (dt >= remaining * (1 - 1e-12)) {
+    t_ = t;
+    return true;
   }
+  return false;
+}
+
+void Simulation::advance_to(double t) {
+  while (t_ < t) step_towards(t);
 }
 
 void Simulation::advance_steps(long n) {

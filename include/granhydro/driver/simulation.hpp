@@ -41,6 +41,8 @@ class Simulation {
 
   // One step of at most dt_cap (and the CFL limit, the growth cap, dt_max). Returns the dt taken.
   double step(double dt_cap = 1e300);
+  // One step towards time t, shortened to land on it exactly; true when it landed.
+  bool step_towards(double t);
   // Step until time t exactly (the last step is shortened to land on it).
   void advance_to(double t);
   // Take exactly n steps.

@@ -1,0 +1,17 @@
+#pragma once
+// The fields a snapshot holds, assembled on the host from the primitive state (outputs only, never
+// on the hot path): nu, ux, uy, uz, T, p, Ma (relative to the plate: the container frame is the
+// plate's), dpdx and dpdz (centred differences; the wall ghosts are hydrostatic).
+#include <vector>
+
+#include "granhydro/io/snapshot.hpp"
+#include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
+
+namespace granhydro {
+
+std::vector<HostField> snapshot_fields(const Fields& f, const Granular& g);
+
+GridShape grid_shape(const Grid& g);
+
+}  // namespace granhydro

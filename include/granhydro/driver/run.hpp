@@ -1,0 +1,24 @@
+#pragma once
+// `granhydro run`: a whole campaign run from a config (or a checkpoint), with snapshots at plate
+// phases, a history file, periodic and on-signal checkpoints, progress lines and a final summary.
+#include <string>
+#include <vector>
+
+namespace granhydro {
+
+struct RunOptions {
+  std::string config_path;             // CONFIG.toml (empty when restarting)
+  std::vector<std::string> overrides;  // --set section.key=value, in order
+  std::string restart_path;            // --restart CHECKPOINT.h5
+  bool overwrite = false;              // --overwrite: allow an existing, non-empty output folder
+  bool quiet = false;                  // no progress lines (tests)
+};
+
+// Exit codes: 0 done; 1 I/O error; 2 bad config, checkpoint or command line (nothing written);
+// 3 the solver stopped (NaN, dt floor); 128 + signal after a checkpoint on SIGINT/SIGTERM.
+int run_program(const RunOptions& options);
+
+// `granhydro check`: validate and print the resolved configuration. Returns 0 or 2.
+int check_program(const std::string& config_path, const std::vector<std::string>& overrides);
+
+}  // namespace granhydro

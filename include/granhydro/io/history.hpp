@@ -1,0 +1,27 @@
+#pragma once
+// The history file: one CSV line of global sums and counters every N steps, flushed as written so
+// a killed run keeps every line up to the kill.
+#include <cstdio>
+#include <string>
+
+#include "granhydro/driver/simulation.hpp"
+
+namespace granhydro {
+
+class HistoryWriter {
+ public:
+  // Opens path for appending; with `keep_until_step` >= 0, first drops the lines of steps after it
+  // (a restart continues the file from its checkpoint). Throws IoError.
+  HistoryWriter(const std::string& path, long keep_until_step);
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+
+  void write(Simulation& sim);  // throws IoError (disk full included)
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace granhydro

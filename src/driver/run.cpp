@@ -1,0 +1,377 @@
+// The campaign driver behind `granhydro run` and `granhydro check`.
+#include "granhydro/driver/run.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "granhydro/diagnostics/snapshot_fields.hpp"
+#include "granhydro/driver/simulation.hpp"
+#include "granhydro/io/checkpoint.hpp"
+#include "granhydro/io/config_file.hpp"
+#include "granhydro/io/history.hpp"
+#include "granhydro/io/snapshot.hpp"
+#include "granhydro/version_info.hpp"
+
+namespace fs = std::filesystem;
+
+namespace granhydro {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int s) { g_signal = s; }
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--:--";
+  const long v = long(s + 0.5);
+  char b[32];
+  std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", v / 3600, v / 60 % 60, v % 60);
+  return b;
+}
+
+// Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
+bool owned_file(const std::string& name) {
+  return name == "config.toml" || name == "history.csv" || name == "checkpoint.h5" ||
+         name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
+         (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
+}
+
+// The time of event m of a periodic schedule with spacing `every`, and the first m after time t.
+long next_index(double t, double every) { return long(std::floor(t / every * (1 + 1e-12))) + 1; }
+
+struct Checkpointing {
+  std::string path;
+  bool written = false;
+};
+
+class Runner {
+ public:
+  Runner(SimConfig cfg, const RunOptions& opt, const CheckpointState* restart)
+      : cfg_(std::move(cfg)), opt_(opt), sim_(cfg_), dir_(cfg_.output.dir) {
+    const Plate& pl = sim_.plate();
+    period_ = pl.period();
+    t_end_ = cfg_.run.t_end > 0 ? cfg_.run.t_end : cfg_.run.cycles * period_;
+    if (restart) {
+      Counters c;
+      const auto& s = restart->scalars;
+      auto get = [&s](const char* k) { auto it = s.find(k); return it == s.end() ? 0.0 : it->second; };
+      c.nu_floor_cells = get("nu_floor_cells");
+      c.mass_added = get("mass_added");
+      c.T_floor_cells = get("T_floor_cells");
+      c.energy_added = get("energy_added");
+      c.cap_cells = get("cap_cells");
+      snap_index_ = long(get("snapshot_index"));
+      sim_.restore(restart->conserved, restart->time, restart->step, restart->dt, c);
+      read_series();
+    }
+    history_ = std::make_unique<HistoryWriter>(dir_ + "/history.csv", restart ? sim_.steps() : -1);
+  }
+
+  int run() {
+    const auto t0 = Clock::now();
+    auto last_progress = t0;
+    const double t_start = sim_.time();
+    const long step_start = sim_.steps();
+    const OutputConfig& o = cfg_.output;
+    const bool phased = o.snapshot_phase > 0 && period_ > 0;
+    const bool ckpt_timed = o.checkpoint_cycles > 0 && period_ > 0;
+    if (sim_.steps() == 0) {
+      if (phased && o.snapshot_from <= 0) snapshot();
+      if (o.history_steps > 0) history_->write(sim_);
+    }
+    print_start();
+    int code = 0;
+    while (sim_.time() < t_end_ && !(cfg_.run.max_steps > 0 && sim_.steps() >= cfg_.run.max_steps)) {
+      double target = t_end_;
+      double t_snap = 1e300, t_ckpt = 1e300;
+      if (phased) {
+        const double every = o.snapshot_phase * period_;
+        long m = next_index(sim_.time(), every);
+        if (m * o.snapshot_phase < o.snapshot_from) m = long(std::ceil(o.snapshot_from / o.snapshot_phase - 1e-9));
+        if (m * o.snapshot_phase < o.snapshot_to) t_snap = m * every;
+      }
+      if (ckpt_timed) t_ckpt = next_index(sim_.time(), o.checkpoint_cycles * period_) * o.checkpoint_cycles * period_;
+      target = std::fmin(target, std::fmin(t_snap, t_ckpt));
+      sim_.step_towards(target);
+      const double t = sim_.time();
+      // an event that coincides with the end time (up to round-off) still happens
+      const double tol = 1e-9 * std::fmax(period_, 1.0);
+      if (std::fabs(t - t_snap) <= tol) snapshot();
+      if (o.snapshot_steps > 0 && sim_.steps() % o.snapshot_steps == 0) snapshot();
+      if (o.history_steps > 0 && sim_.steps() % o.history_steps == 0) history_->write(sim_);
+      if (std::fabs(t - t_ckpt) <= tol && t < t_end_) checkpoint();
+      if (!opt_.quiet && seconds_since(last_progress) >= o.progress_s) {
+        last_progress = Clock::now();
+        progress(t_start, step_start, t0);
+      }
+      if (g_signal != 0) {
+        const int sig = g_signal;
+        checkpoint();
+        std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
+                     "  granhydro run --restart %s\n", sig, ckpt_.path.c_str(), sim_.steps(), ckpt_.path.c_str());
+        code = 128 + sig;
+        break;
+      }
+      if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s) {
+        checkpoint();
+        std::printf("granhydro: wall-time limit of %.0f s reached: checkpoint %s at step %ld; continue with\n"
+                    "  granhydro run --restart %s\n", o.wall_limit_s, ckpt_.path.c_str(), sim_.steps(),
+                    ckpt_.path.c_str());
+        break;
+      }
+    }
+    if (code == 0) {
+      checkpoint();
+      if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) history_->write(sim_);
+    }
+    summary(seconds_since(t0), sim_.steps() - step_start);
+    return code;
+  }
+
+  const std::string& checkpoint_path() const { return ckpt_.path; }
+
+ private:
+  void print_start() {
+    const Grid& g = sim_.grid();
+    const Plate& p = sim_.plate();
+    std::printf("granhydro: %s\n", version_string().c_str());
+    std::printf("  grid %d x %d x %d (dx %.3g, dy %.3g, dz %.3g), %ld cells; output %s\n", g.nx, g.ny, g.nz, g.dx,
+                g.dy, g.dz, g.cells(), dir_.c_str());
+    if (p.driven())
+      std::printf("  plate: Gamma %.3g, f* %.3g, f %.4g, A %.4g, period %.4g; running to cycle %.4g (t = %.5g)\n",
+                  p.Gamma, cfg_.drive.fstar, p.f, p.A, period_, t_end_ / period_, t_end_);
+    else
+      std::printf("  no plate drive; running to t = %.5g\n", t_end_);
+    std::fflush(stdout);
+  }
+
+  void progress(double t_start, long step_start, Clock::time_point t0) {
+    const double wall = seconds_since(t0), t = sim_.time();
+    const double rate = double(sim_.steps() - step_start) * sim_.grid().cells() / wall;
+    const double eta = (t - t_start) > 0 ? wall / (t - t_start) * (t_end_ - t) : -1;
+    if (period_ > 0)
+      std::printf("[granhydro] cycle %.3f/%.3g ft %.3f step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n",
+                  t / period_, t_end_ / period_, std::fmod(t / period_, 1.0), sim_.steps(), sim_.last_dt(), rate,
+                  hms(eta).c_str());
+    else
+      std::printf("[granhydro] t %.5g/%.5g step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n", t, t_end_,
+                  sim_.steps(), sim_.last_dt(), rate, hms(eta).c_str());
+    std::fflush(stdout);
+  }
+
+  void summary(double wall, long steps) {
+    const Counters& c = sim_.counters();
+    const double updates = double(steps) * sim_.grid().cells();
+    std::printf("granhydro: done at t = %.6g (cycle %.4g), step %ld: %ld steps in %s, %.3g cell-updates/s\n",
+                sim_.time(), period_ > 0 ? sim_.time() / period_ : 0.0, sim_.steps(), steps, hms(wall).c_str(),
+                wall > 0 ? updates / wall : 0.0);
+    std::printf("  floors: nu %.0f cell-steps (mass added %.4g = %.3g%% of the layer), T %.0f; nu_cap hits %.0f\n",
+                c.nu_floor_cells, c.mass_added, 100 * c.mass_added / std::fmax(sim_.totals().mass, 1e-300),
+                c.T_floor_cells, c.cap_cells);
+    double total = 0;
+    for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
+    std::printf("  %-16s %10s %7s\n", "kernel", "seconds", "share");
+    for (const auto& kv : sim_.kernel_times().seconds())
+      std::printf("  %-16s %10.3f %6.1f%%\n", kv.first.c_str(), kv.second, total > 0 ? 100 * kv.second / total : 0.0);
+    std::fflush(stdout);
+  }
+
+  SnapshotMeta meta() const {
+    const Plate& p = sim_.plate();
+    SnapshotMeta m;
+    m.time = sim_.time();
+    m.step = sim_.steps();
+    m.cycle = p.cycles(m.time);
+    m.phase = m.cycle - std::floor(m.cycle);
+    m.plate_z = p.height(m.time);
+    m.plate_v = p.velocity(m.time);
+    m.g_eff = p.g > 0 ? p.g_eff(m.time) : 0.0;
+    m.config = to_toml(cfg_);
+    m.version = version_string();
+    return m;
+  }
+
+  void snapshot() {
+    char name[64];
+    std::snprintf(name, sizeof name, "snap_%06ld.h5", snap_index_);
+    const auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
+    write_snapshot(dir_ + "/" + name, grid_shape(sim_.grid()), meta(), fields);
+    SeriesEntry e{name, sim_.time(), {}};
+    for (const auto& f : fields) e.fields.push_back(f.name);
+    series_.push_back(e);
+    ++snap_index_;
+    write_xdmf_series(dir_ + "/snapshots.xmf", grid_shape(sim_.grid()), series_);
+    std::ofstream idx(dir_ + "/snapshots.txt", std::ios::app);
+    char line[128];
+    std::snprintf(line, sizeof line, "%s %.17g\n", name, sim_.time());
+    idx << line;
+    if (!idx.flush()) throw IoError("cannot write " + dir_ + "/snapshots.txt");
+  }
+
+  // On restart: the series up to the checkpoint's snapshot count (later ones were not reached).
+  void read_series() {
+    std::ifstream idx(dir_ + "/snapshots.txt");
+    std::string name;
+    double t;
+    std::vector<std::string> lines;
+    const auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
+    while (idx >> name >> t) {
+      if (long(series_.size()) >= snap_index_) break;
+      SeriesEntry e{name, t, {}};
+      for (const auto& f : fields) e.fields.push_back(f.name);
+      series_.push_back(e);
+    }
+    idx.close();
+    std::ofstream out(dir_ + "/snapshots.txt", std::ios::trunc);
+    for (const auto& e : series_) {
+      char line[128];
+      std::snprintf(line, sizeof line, "%s %.17g\n", e.h5_file.c_str(), e.time);
+      out << line;
+    }
+  }
+
+  void checkpoint() {
+    CheckpointState s;
+    s.grid = grid_shape(sim_.grid());
+    s.nvar = kNCons;
+    s.conserved = sim_.conserved();
+    s.time = sim_.time();
+    s.step = sim_.steps();
+    s.dt = sim_.last_dt();
+    const Counters& c = sim_.counters();
+    s.scalars = {{"nu_floor_cells", c.nu_floor_cells}, {"mass_added", c.mass_added},
+                 {"T_floor_cells", c.T_floor_cells},   {"energy_added", c.energy_added},
+                 {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)}};
+    s.config = to_toml(cfg_);
+    s.version = version_string();
+    ckpt_.path = dir_ + "/checkpoint.h5";
+    write_checkpoint(ckpt_.path, s);
+    ckpt_.written = true;
+  }
+
+  SimConfig cfg_;
+  RunOptions opt_;
+  Simulation sim_;
+  std::string dir_;
+  double period_ = 0, t_end_ = 0;
+  long snap_index_ = 0;
+  std::vector<SeriesEntry> series_;
+  std::unique_ptr<HistoryWriter> history_;
+  Checkpointing ckpt_;
+};
+
+int fail(int code, const std::string& msg) {
+  std::fprintf(stderr, "granhydro: error: %s\n", msg.c_str());
+  return code;
+}
+
+// Checks a run's end condition and output folder before anything is written.
+void check_runnable(const SimConfig& c) {
+  const Plate p = Plate::from(c.drive);
+  if (c.run.t_end <= 0 && !(p.driven() && c.run.cycles > 0) && c.run.max_steps <= 0)
+    throw ConfigError("nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end > 0 "
+                      "or run.max_steps > 0");
+  if (c.run.t_end <= 0 && !p.driven() && c.run.max_steps > 0)
+    throw ConfigError("run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
+}
+
+}  // namespace
+
+int check_program(const std::string& config_path, const std::vector<std::string>& overrides) {
+  try {
+    const SimConfig c = parse_config_file(config_path, overrides);
+    check_runnable(c);
+    const Plate p = Plate::from(c.drive);
+    std::printf("# %s: valid\n", config_path.c_str());
+    std::printf("# grid %d x %d x %d = %ld cells, spacing %.4g x %.4g x %.4g\n", c.grid.nx, c.grid.ny, c.grid.nz,
+                long(c.grid.nx) * c.grid.ny * c.grid.nz, c.grid.Lx / c.grid.nx, c.grid.Ly / c.grid.ny,
+                c.grid.Lz / c.grid.nz);
+    if (p.driven())
+      std::printf("# plate: f = %.6g, A = %.6g, period = %.6g, v_max = %.6g\n", p.f, p.A, p.period(),
+                  p.A * 2 * kPi * p.f);
+    std::printf("%s", to_toml(c).c_str());
+    return 0;
+  } catch (const ConfigError& e) {
+    return fail(2, e.what());
+  }
+}
+
+int run_program(const RunOptions& opt) {
+  SimConfig cfg;
+  std::unique_ptr<CheckpointState> restart;
+  try {
+    if (!opt.restart_path.empty()) {
+      try {
+        restart = std::make_unique<CheckpointState>(read_checkpoint(opt.restart_path));
+      } catch (const IoError& e) {
+        return fail(2, e.what());
+      }
+      cfg = parse_config_text(restart->config, opt.restart_path + " (its config)", opt.overrides);
+      const Grid g = Grid::make(cfg.grid.nx, cfg.grid.ny, cfg.grid.nz, cfg.grid.Lx, cfg.grid.Ly, cfg.grid.Lz);
+      if (g.nx != restart->grid.nx || g.ny != restart->grid.ny || g.nz != restart->grid.nz)
+        throw ConfigError("the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
+    } else {
+      cfg = parse_config_file(opt.config_path, opt.overrides);
+    }
+    check_runnable(cfg);
+  } catch (const ConfigError& e) {
+    return fail(2, e.what());
+  }
+
+  const std::string& dir = cfg.output.dir;
+  std::error_code ec;
+  if (!restart && fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) return fail(2, "output.dir = \"" + dir + "\" exists and is not a folder");
+    bool empty = fs::is_empty(dir, ec);
+    if (!empty && !opt.overwrite)
+      return fail(2, "output folder " + dir + " exists and is not empty: pass --overwrite to replace its run, "
+                     "or set output.dir (e.g. --set output.dir=\"" + dir + "-2\")");
+    if (!empty)
+      for (const auto& e : fs::directory_iterator(dir, ec))
+        if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
+  }
+  fs::create_directories(dir, ec);
+  if (ec) return fail(1, "cannot create output folder " + dir + ": " + ec.message());
+  {
+    std::ofstream out(dir + "/config.toml");
+    out << to_toml(cfg);
+    out.close();
+    if (!out) return fail(1, "cannot write to output folder " + dir + " (" + dir + "/config.toml)");
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_signal = 0;
+  int code = 0;
+  std::string last_ckpt = fs::exists(dir + "/checkpoint.h5", ec) ? dir + "/checkpoint.h5" : "";
+  try {
+    Runner r(cfg, opt, restart.get());
+    try {
+      code = r.run();
+    } catch (...) {
+      if (!r.checkpoint_path().empty()) last_ckpt = r.checkpoint_path();
+      throw;
+    }
+  } catch (const SolverError& e) {
+    code = fail(3, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  } catch (const IoError& e) {
+    code = fail(1, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return code;
+}
+
+}  // namespace granhydro
