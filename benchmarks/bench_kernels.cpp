@@ -1,52 +1,116 @@
-// Kernel microbenchmarks. A plain copy kernel over the same bytes gives the achievable bandwidth,
-// so each kernel's GB/s can be read as a fraction of it.
+// Kernel microbenchmarks on a real state: BD11's layer (3D, 84 x 10 x 80 cells by default; pass
+// --benchmark_filter as usual). A plain copy kernel over the same number of bytes per cell gives
+// the achievable bandwidth, so each kernel's GB/s can be read as a fraction of it.
+// bytes per cell are the minimum traffic (each array element read or written once).
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
-#include "granhydro/physics/granular.hpp"
+#include "granhydro/boundary/walls.hpp"
+#include "granhydro/driver/simulation.hpp"
+#include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/primitives.hpp"
+#include "granhydro/numerics/timestep.hpp"
+#include "granhydro/numerics/update.hpp"
 
 namespace {
 
-using View1 = Kokkos::View<double*>;
+using namespace granhydro;
 
-void report(benchmark::State& state, long cells, long bytes_per_cell) {
-  state.counters["cells/s"] = benchmark::Counter(double(cells), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["B/s"] = benchmark::Counter(double(cells * bytes_per_cell),
-                                             benchmark::Counter::kIsIterationInvariantRate,
-                                             benchmark::Counter::kIs1024);
+// One shared state: a shaken layer a few hundred steps in (collision-free, layer on the plate).
+Simulation& state() {
+  static Simulation* sim = [] {
+    SimConfig c;
+    c.grid = GridConfig{84, 10, 80, 84.0, 10.0, 80.0, false};
+    c.init.perturbation = 0.05;
+    auto* s = new Simulation(c);
+    s->advance_steps(20);
+    return s;
+  }();
+  return *sim;
 }
 
-void BM_Copy(benchmark::State& state) {
-  const long n = state.range(0);
-  View1 a("a", n), b("b", n);
-  Kokkos::deep_copy(a, 1.0);
-  for (auto _ : state) {
-    Kokkos::parallel_for("copy", n, KOKKOS_LAMBDA(const long i) { b(i) = a(i); });
+void report(benchmark::State& st, long cells, double bytes_per_cell) {
+  st.counters["cells/s"] = benchmark::Counter(double(cells), benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["GB/s"] = benchmark::Counter(cells * bytes_per_cell * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Copy(benchmark::State& st) {
+  const Fields& f = state().fields();
+  Array4 a = f.U0, b = f.U;
+  const long n = long(a.size());
+  double* pa = a.data();
+  double* pb = b.data();
+  for (auto _ : st) {
+    Kokkos::parallel_for("copy", Policy(0, n), KOKKOS_LAMBDA(const long i) { pa[i] = pb[i]; });
     Kokkos::fence();
   }
-  report(state, n, 16);
+  report(st, f.grid.cells(), 2.0 * 8 * kNCons * double(n) / (kNCons * f.grid.cells()));
 }
-BENCHMARK(BM_Copy)->Arg(1 << 22)->UseRealTime();
+BENCHMARK(BM_Copy)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-// Pointwise constitutive model (p, c, mu, lambda, kappa, gamma) per cell: the compute-bound part.
-void BM_ConstitutiveModel(benchmark::State& state) {
-  const long n = state.range(0);
-  View1 nv("n", n), T("T", n), out("out", n);
-  Kokkos::parallel_for("init", n, KOKKOS_LAMBDA(const long i) {
-    nv(i) = 1.2 * (i % 1000) / 1000.0 + 1e-4;
-    T(i) = 0.5;
-  });
-  const granhydro::Granular g;
-  for (auto _ : state) {
-    Kokkos::parallel_for("constitutive", n, KOKKOS_LAMBDA(const long i) {
-      const auto t = g.transport(nv(i), T(i));
-      out(i) = g.pressure(nv(i), T(i)) + g.sound_speed(nv(i), T(i)) + t.mu + t.lambda + t.kappa +
-               g.collisional_loss(nv(i), T(i));
-    });
+void BM_Primitives(benchmark::State& st) {
+  Simulation& s = state();
+  for (auto _ : st) {
+    compute_primitives(s.fields(), s.config().granular, s.config().floors);
     Kokkos::fence();
   }
-  report(state, n, 24);
+  report(st, s.grid().cells(), 8.0 * (kNCons + kNPrim));
 }
-BENCHMARK(BM_ConstitutiveModel)->Arg(1 << 20)->UseRealTime();
+BENCHMARK(BM_Primitives)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+template <int D>
+void BM_InviscidFlux(benchmark::State& st) {
+  Simulation& s = state();
+  const FluxParams p{s.config().granular, s.config().numerics.limiter, s.config().numerics.riemann, s.config().walls,
+                     true, s.plate().g_eff(s.time())};
+  for (auto _ : st) {
+    inviscid_flux(s.fields(), D, p);
+    Kokkos::fence();
+  }
+  report(st, s.grid().cells(), 8.0 * (6 + kNCons));  // reads n, u, T, p; writes 5 fluxes
+}
+BENCHMARK(BM_InviscidFlux<0>)->Name("BM_InviscidFlux_x")->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InviscidFlux<2>)->Name("BM_InviscidFlux_z")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+template <int D>
+void BM_ViscousFlux(benchmark::State& st) {
+  Simulation& s = state();
+  const FluxParams p{s.config().granular, s.config().numerics.limiter, s.config().numerics.riemann, s.config().walls,
+                     true, s.plate().g_eff(s.time())};
+  for (auto _ : st) {
+    viscous_flux(s.fields(), D, p);
+    Kokkos::fence();
+  }
+  report(st, s.grid().cells(), 8.0 * (7 + 2 * kNCons));  // reads u, T, mu, lambda, kappa; updates 5 fluxes
+}
+BENCHMARK(BM_ViscousFlux<0>)->Name("BM_ViscousFlux_x")->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ViscousFlux<2>)->Name("BM_ViscousFlux_z")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+void BM_UpdateStage(benchmark::State& st) {
+  Simulation& s = state();
+  // a zero-length step: the same work, and the state does not change between iterations
+  const StageParams p{0.0, 0.5, 0.5, s.plate().g_eff(s.time()), true, s.config().granular};
+  for (auto _ : st) {
+    update_stage(s.fields(), p);
+    Kokkos::fence();
+  }
+  report(st, s.grid().cells(), 8.0 * (3 * kNCons + 3 * kNCons + 2));  // U, U0 in, U out; 3 flux arrays; n, T
+}
+BENCHMARK(BM_UpdateStage)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+void BM_StepLimits(benchmark::State& st) {
+  Simulation& s = state();
+  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true));
+  report(st, s.grid().cells(), 8.0 * 8);
+}
+BENCHMARK(BM_StepLimits)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// A whole RK2 step (both stages, boundaries, dt): the number runs report as cell-updates/s.
+void BM_FullStep(benchmark::State& st) {
+  Simulation& s = state();
+  for (auto _ : st) s.step();
+  report(st, s.grid().cells(), 0.0);
+}
+BENCHMARK(BM_FullStep)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -9,8 +9,14 @@ function(granhydro_add_tests name label timeout)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:granhydro_test_main>)
   target_link_libraries(${name} PRIVATE granhydro_core GTest::gtest granhydro_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
-                       DISCOVERY_TIMEOUT 60)
+  if(label STREQUAL "long")
+    # alone, on both cores: nothing else runs beside it
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} RUN_SERIAL TRUE
+                         ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads"
+                         DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 granhydro_add_tests(unit_tests unit 120
@@ -29,6 +35,12 @@ granhydro_add_tests(verification_tests verification 600
   verification/test_layer.cpp
   verification/test_shaken.cpp
 )
+
+granhydro_add_tests(long_tests long 1800
+  verification/test_long.cpp
+)
+target_compile_definitions(verification_tests PRIVATE GRANHYDRO_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
+target_compile_definitions(long_tests PRIVATE GRANHYDRO_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 
 # Serial and the default backend give the same answer, byte for byte (tests/regression/).
 if(TARGET granhydro_core_serial)

@@ -63,7 +63,7 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
   const double hm = 0.5 * gdz * (n0 + nm), hp = 0.5 * gdz * (n0 + np);
   const double dm = (p0 - pm) + hm, dp = (pp - p0) + hp;
   const double p_balanced = p0 - h * gdz * n0 + h * limited_slope(dm, dp, lim);
-  const double p_plain = p0 + h * limited_slope(p0 - pm, pp - p0, lim);  // used only when blending
+  const double p_plain = p0 + h * limited_slope(p0 - pm, pp - p0, lim);
   // Extrapolating along the hydrostatic profile is right only near equilibrium: in free fall (the
   // flying layer) it would hold dense cells up against gravity and feed a grid-scale clustering
   // instability. So blend by how close the cell is to balance, r = |deviation| / |hydrostatic
@@ -72,8 +72,11 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
   const double r = hmax > 0.0 ? dmax(dabs(dm), dabs(dp)) / hmax : 1.0;
   const double theta = dmin(dmax((0.3 - r) / 0.2, 0.0), 1.0);
   if (theta == 0.0) {
-    // Plain MUSCL on (n, u, T), p from the EOS: no inversion needed (x, y, and z off balance).
+    // Plain MUSCL on (n, u, T, p), each limited on its own: no EOS evaluation per face (the cell
+    // values came from it), which halves the cost of the kernel. The flux stays exact for
+    // uniform states, so the scheme stays consistent and conservative.
     s.n = n0 + h * limited_slope(n0 - nm, np - n0, lim);
+    s.p = p_plain;
   } else {
     // An extrapolation below a quarter of the cell pressure means the pressure scale height is
     // not resolved: keep positivity there.
@@ -81,14 +84,15 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
     s.n = g.density_from_pressure(s.p, s.T, n0);
     // n follows from separately limited p and T, so it is not bounded by its neighbours by
     // itself. Bound it by the two cells of the face (in discrete equilibrium it already lies
-    // between them) and make p consistent again; this keeps the mass flux positivity-preserving.
-    // Wall faces carry no mass and their outside cell is a mirror: only a loose bound there.
+    // between them); this keeps the mass flux positivity-preserving. Wall faces carry no mass and
+    // their outside cell is a mirror: only a loose bound there.
     const double nn = at<D>(W, PN, k, j, i, side < 0 ? 0 : -1);  // the cell across the face
     const double lo = wall ? 0.5 * n0 : dmin(n0, nn), hi = wall ? 2.0 * n0 : dmax(n0, nn);
     s.n = dmin(dmax(s.n, lo), hi);
   }
-  // p from the EOS in both branches: the inversion reproduces the blended p unless n was bounded.
-  g.pressure_and_sound_speed(s.n, s.T, s.p, s.c);
+  // Wave-speed bound of the Riemann solver: the granular sound speed of the cell the state comes
+  // from (Davis bounds then use both cells of the face).
+  s.c = at<D>(W, PC, k, j, i, c);
   return s;
 }
 

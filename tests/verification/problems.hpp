@@ -4,8 +4,19 @@
 #include <vector>
 
 #include "granhydro/driver/simulation.hpp"
+#include "granhydro/io/config_file.hpp"
+
+// The repository's configs/ folder (set by tests/CMakeLists.txt).
+#ifndef GRANHYDRO_CONFIGS
+#define GRANHYDRO_CONFIGS "configs"
+#endif
 
 namespace granhydro::test {
+
+// A config of configs/verification/, through the same parser users go through.
+inline SimConfig verification_config(const char* name) {
+  return parse_config_file(std::string(GRANHYDRO_CONFIGS) + "/verification/" + name);
+}
 
 // A quiet base: no gravity, no drive, periodic in z, elastic, limiter and floors well out of the way.
 inline SimConfig periodic_box(int nx, int ny, int nz, double Lx, double Ly, double Lz) {

@@ -9,18 +9,12 @@
 using namespace granhydro;
 
 TEST(Hydrostatic, ElasticLayerSettlesOnTheExactProfile) {
-  SimConfig c;
-  c.grid = GridConfig{1, 1, 40, 1.0, 1.0, 20.0, false};  // dz = 0.5
-  c.granular.e = 1.0;
-  c.drive = DriveConfig{0.0, 0.25, 5.4, 1.0};  // gravity, no drive
-  c.floors.nu_floor = 1e-14;
-  c.init.perturbation = 0.0;
-  c.init.T0 = 1.0;
+  const SimConfig c = test::verification_config("hydrostatic_layer.toml");  // dz = 0.5, e = 1, no drive
   Simulation sim(c);
   const double m0 = sim.totals().mass;
   // The start is the exact profile at cell centres, not the discrete equilibrium: the difference
   // rings down (viscosity), its energy leaving T 5e-4 above T0, exponentially (~20x per 40 time units).
-  sim.advance_to(130.0);
+  sim.advance_to(c.run.t_end);
   const auto n = sim.primitive(PN), uz = sim.primitive(PVZ), T = sim.primitive(PT), p = sim.primitive(PP);
   const double T_end = T[0];
   const HydrostaticLayer exact = HydrostaticLayer::with_mass(c.granular, T_end, 1.0, kPi * 5.4 / 6.0);

@@ -9,16 +9,9 @@
 
 using namespace granhydro;
 
-namespace {
-SimConfig shaken(int nx, int nz, double Lx, double Lz) {
-  SimConfig c;  // BD11 defaults: e = 0.7, Gamma = 2.2, f* = 0.25, H = 5.4, ell_max = 10
-  c.grid = GridConfig{nx, 1, nz, Lx, 1.0, Lz, false};
-  return c;
-}
-}  // namespace
 
 TEST(Shaken, ColumnLeavesAndHitsThePlateEveryCycleFor20Cycles) {
-  Simulation sim(shaken(1, 320, 1.0, 160.0));  // dz = sigma/2
+  Simulation sim(test::verification_config("shaken_column.toml"));  // dz = sigma/2
   const double P = sim.plate().period(), weight = 5.4;  // H particles per unit area, g = 1
   constexpr int kSamples = 40;
   for (int cycle = 0; cycle < 20; ++cycle) {
@@ -39,6 +32,7 @@ TEST(Shaken, ColumnLeavesAndHitsThePlateEveryCycleFor20Cycles) {
     }
     std::printf("cycle %2d: plate pressure/weight in [%.3g, %.3g], max centre of mass %.2f, Ma(1%% mass) %.2f, "
                 "steps %ld\n", cycle, p_min, p_max, z_max, ma_max, sim.steps());
+    std::fflush(stdout);
     EXPECT_LT(p_min, 0.05) << "the layer did not leave the plate in cycle " << cycle;
     EXPECT_GT(p_max, 1.0) << "the layer did not land in cycle " << cycle;
     EXPECT_GT(z_max, 5.0) << "cycle " << cycle;
@@ -53,7 +47,7 @@ TEST(Shaken, ColumnLeavesAndHitsThePlateEveryCycleFor20Cycles) {
 TEST(Shaken, ImpactIsSupersonicJustAboveTheCompressedLayer) {
   // At the first collision the largest Mach number relative to the plate sits in material just
   // above the dense, plate-bound layer: locate it at the sample of largest 1%-mass Mach number.
-  Simulation sim(shaken(1, 320, 1.0, 160.0));
+  Simulation sim(test::verification_config("shaken_column.toml"));
   const double P = sim.plate().period();
   double best = 0, z_best = 0, z_dense = 0;
   for (int s = 1; s <= 60; ++s) {
@@ -79,16 +73,3 @@ TEST(Shaken, ImpactIsSupersonicJustAboveTheCompressedLayer) {
   EXPECT_LT(z_best, z_dense + 10.0);
 }
 
-TEST(Shaken, QuasiTwoDimensionalBoxStaysFiniteFor10Cycles) {
-  SimConfig c = shaken(168, 160, 168.0, 160.0);  // Delta = sigma
-  Simulation sim(c);
-  const double P = sim.plate().period();
-  for (int cycle = 1; cycle <= 10; ++cycle) {
-    sim.advance_to(cycle * P);
-    const Totals t = sim.totals();
-    std::printf("cycle %2d: steps %ld, mass %.6f, floor mass %.3g, Ma(1%%) %.2f\n", cycle, sim.steps(), t.mass,
-                sim.counters().mass_added, sim.mass_fraction_max(CellQuantity::mach));
-    ASSERT_TRUE(std::isfinite(t.energy));
-  }
-  EXPECT_LT(sim.counters().mass_added / sim.totals().mass, 0.02);
-}
