@@ -30,23 +30,24 @@ Simulation& state() {
 }
 
 void report(benchmark::State& st, long cells, double bytes_per_cell) {
-  st.counters["cells/s"] = benchmark::Counter(double(cells), benchmark::Counter::kIsIterationInvariantRate);
-  st.counters["GB/s"] = benchmark::Counter(cells * bytes_per_cell * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  // printed as cells=<rate>/s and bytes=<rate>/s (SI prefixes)
+  st.counters["cells"] = benchmark::Counter(double(cells), benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["bytes"] = benchmark::Counter(cells * bytes_per_cell, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Achievable memory bandwidth: a copy of 2^range doubles (2^24 = 128 MiB per array, beyond any
+// cache; the state's own arrays fit in L2/L3 on big CPUs, so the kernels can beat this number).
 void BM_Copy(benchmark::State& st) {
-  const Fields& f = state().fields();
-  Array4 a = f.U0, b = f.U;
-  const long n = long(a.size());
-  double* pa = a.data();
-  double* pb = b.data();
+  const long n = 1L << st.range(0);
+  Kokkos::View<double*, ExecSpace::memory_space> a("a", n), b("b", n);
+  Kokkos::deep_copy(b, 1.0);
   for (auto _ : st) {
-    Kokkos::parallel_for("copy", Policy(0, n), KOKKOS_LAMBDA(const long i) { pa[i] = pb[i]; });
+    Kokkos::parallel_for("copy", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i); });
     Kokkos::fence();
   }
-  report(st, f.grid.cells(), 2.0 * 8 * kNCons * double(n) / (kNCons * f.grid.cells()));
+  report(st, n, 16.0);
 }
-BENCHMARK(BM_Copy)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Copy)->Arg(24)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_Primitives(benchmark::State& st) {
   Simulation& s = state();

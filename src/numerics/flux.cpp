@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/reconstruct.hpp"
 
 namespace granhydro {
@@ -58,19 +59,22 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
   s.T = T0 + h * limited_slope(T0 - Tm, Tp - T0, lim);
   const double nm = at<D>(W, PN, k, j, i, c - 1), n0 = at<D>(W, PN, k, j, i, c), np = at<D>(W, PN, k, j, i, c + 1);
   const double pm = at<D>(W, PP, k, j, i, c - 1), p0 = at<D>(W, PP, k, j, i, c), pp = at<D>(W, PP, k, j, i, c + 1);
-  // Hydrostatic pressure drops to the neighbours, and the deviations of the actual differences
-  // from them (gdz = 0 outside z: both reduce to plain differences).
-  const double hm = 0.5 * gdz * (n0 + nm), hp = 0.5 * gdz * (n0 + np);
-  const double dm = (p0 - pm) + hm, dp = (pp - p0) + hp;
-  const double p_balanced = p0 - h * gdz * n0 + h * limited_slope(dm, dp, lim);
   const double p_plain = p0 + h * limited_slope(p0 - pm, pp - p0, lim);
-  // Extrapolating along the hydrostatic profile is right only near equilibrium: in free fall (the
-  // flying layer) it would hold dense cells up against gravity and feed a grid-scale clustering
-  // instability. So blend by how close the cell is to balance, r = |deviation| / |hydrostatic
-  // drop|: fully balanced for r <= 0.1, plain MUSCL for r >= 0.3.
-  const double hmax = dmax(dabs(hm), dabs(hp));
-  const double r = hmax > 0.0 ? dmax(dabs(dm), dabs(dp)) / hmax : 1.0;
-  const double theta = dmin(dmax((0.3 - r) / 0.2, 0.0), 1.0);
+  double theta = 0.0, p_balanced = 0.0;
+  if constexpr (D == 2) {
+    // Hydrostatic pressure drops to the neighbours, and the deviations of the actual differences
+    // from them.
+    const double hm = 0.5 * gdz * (n0 + nm), hp = 0.5 * gdz * (n0 + np);
+    const double dm = (p0 - pm) + hm, dp = (pp - p0) + hp;
+    p_balanced = p0 - h * gdz * n0 + h * limited_slope(dm, dp, lim);
+    // Extrapolating along the hydrostatic profile is right only near equilibrium: in free fall
+    // (the flying layer) it would hold dense cells up against gravity and feed a grid-scale
+    // clustering instability. So blend by how close the cell is to balance,
+    // r = |deviation| / |hydrostatic drop|: fully balanced for r <= 0.1, plain MUSCL for r >= 0.3.
+    const double hmax = dmax(dabs(hm), dabs(hp));
+    const double r = hmax > 0.0 ? dmax(dabs(dm), dabs(dp)) / hmax : 1.0;
+    theta = dmin(dmax((0.3 - r) / 0.2, 0.0), 1.0);
+  }
   if (theta == 0.0) {
     // Plain MUSCL on (n, u, T, p), each limited on its own: no EOS evaluation per face (the cell
     // values came from it), which halves the cost of the kernel. The flux stays exact for
@@ -128,9 +132,7 @@ struct InviscidFlux {
   double gdz;       // g_eff dz in z, 0 otherwise
   int kbot, ktop;   // array index of the plate and ceiling faces; -1 when periodic
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    int k, j, i;
-    faces.index(idx, k, j, i);
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
     double flux[kNCons];
     if (D == 2 && (k == kbot || k == ktop)) {
       // Wall face: the outside state mirrors the inside one (u_n reversed). The exact Riemann
@@ -178,9 +180,7 @@ struct ViscousFlux {
     return 0.25 * (da + db) * inv_dx[t];
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    int k, j, i;
-    faces.index(idx, k, j, i);
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
     const double mu = 0.5 * (W(PMU, k, j, i) + at<D>(W, PMU, k, j, i, -1));
     const double lam = 0.5 * (W(PLAM, k, j, i) + at<D>(W, PLAM, k, j, i, -1));
     const double kap = 0.5 * (W(PKAP, k, j, i) + at<D>(W, PKAP, k, j, i, -1));
@@ -215,7 +215,7 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
   InviscidFlux<D> k{f.W, f.F[D], gr.faces(D), p.granular, p.limiter, p.riemann,
                     D == 2 ? p.g_eff * gr.dz : 0.0, walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1};
   const char* names[3] = {"inviscid_flux_x", "inviscid_flux_y", "inviscid_flux_z"};
-  Kokkos::parallel_for(names[D], Policy(0, k.faces.size()), k);
+  for_each_cell(names[D], k.faces, k);
 }
 
 template <int D>
@@ -229,7 +229,7 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
                    (1.0 - p.walls.e_wall * p.walls.e_wall) / std::sqrt(2.0 * kPi),
                    walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1, p.granular};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
-  Kokkos::parallel_for(names[D], Policy(0, k.faces.size()), k);
+  for_each_cell(names[D], k.faces, k);
 }
 
 }  // namespace

@@ -63,6 +63,7 @@ struct ConsToPrim {
     W(PMU, k, j, i) = t.mu;
     W(PLAM, k, j, i) = t.lambda;
     W(PKAP, k, j, i) = t.kappa;
+    W(PGAM, k, j, i) = g.collisional_loss_given_g0(n, T, g0);
   }
 };
 

@@ -24,7 +24,7 @@ struct Limits {
       th = dmin(th, 1.0 / (2.0 * Dt * sum_idx2));
     }
     if (loss) {
-      const double gam = g.collisional_loss(n, T);
+      const double gam = W(PGAM, k, j, i);
       if (gam > 0.0) co = dmin(co, 1.5 * n * T / gam);
     }
   }

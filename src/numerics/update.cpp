@@ -1,5 +1,7 @@
 #include "granhydro/numerics/update.hpp"
 
+#include "granhydro/mesh/loops.hpp"
+
 namespace granhydro {
 namespace {
 
@@ -11,9 +13,7 @@ struct UpdateStage {
   bool loss;
   Granular g;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long id) const {
-    int k, j, i;
-    box.index(id, k, j, i);
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
     double div[kNCons] = {0, 0, 0, 0, 0};
     if (idx != 0.0)
       for (int v = 0; v < kNCons; ++v) div[v] += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * idx;
@@ -21,10 +21,10 @@ struct UpdateStage {
       for (int v = 0; v < kNCons; ++v) div[v] += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * idy;
     if (idz != 0.0)
       for (int v = 0; v < kNCons; ++v) div[v] += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * idz;
-    const double n = W(PN, k, j, i), T = W(PT, k, j, i);
+    const double n = W(PN, k, j, i);
     double S[kNCons] = {0, 0, 0, 0, 0};
     S[IMZ] = -n * g_eff;
-    S[IEN] = -U(IMZ, k, j, i) * g_eff - (loss ? g.collisional_loss(n, T) : 0.0);
+    S[IEN] = -U(IMZ, k, j, i) * g_eff - (loss ? W(PGAM, k, j, i) : 0.0);
     for (int v = 0; v < kNCons; ++v) {
       const double stage = U(v, k, j, i) + dt * (S[v] - div[v]);
       U(v, k, j, i) = a == 0.0 ? stage : a * U0(v, k, j, i) + b * stage;
@@ -39,7 +39,7 @@ void update_stage(const Fields& f, const StageParams& p) {
   UpdateStage k{f.U, f.U0, f.W, f.F[0], f.F[1], f.F[2], gr.interior(), p.dt, p.a, p.b, p.g_eff,
                 gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
                 gr.active(2) ? 1.0 / gr.dz : 0.0, p.collisional_loss, p.granular};
-  Kokkos::parallel_for("update_stage", Policy(0, k.box.size()), k);
+  for_each_cell("update_stage", k.box, k);
 }
 
 }  // namespace granhydro

@@ -154,9 +154,11 @@ struct Granular {
 
   // Collisional energy loss per volume and time, gamma = (12/sqrt(pi)) (1-e^2) n T^{3/2} G / sigma.
   KOKKOS_INLINE_FUNCTION double collisional_loss(double n, double T) const {
+    return collisional_loss_given_g0(n, T, g0(volume_fraction(n)));
+  }
+  KOKKOS_INLINE_FUNCTION double collisional_loss_given_g0(double n, double T, double g) const {
     const double Tp = dmax(T, 0.0);
-    return (12.0 / kmath::sqrt(kPi)) * (1.0 - e * e) * n * Tp * kmath::sqrt(Tp) *
-           G(volume_fraction(n)) / sigma;
+    return (12.0 / kmath::sqrt(kPi)) * (1.0 - e * e) * n * Tp * kmath::sqrt(Tp) * volume_fraction(n) * g / sigma;
   }
 };
 
