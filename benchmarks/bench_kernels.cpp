@@ -29,6 +29,11 @@ Simulation& state() {
   return *sim;
 }
 
+FluxParams flux_params(const Simulation& s) {
+  const SimConfig& c = s.config();
+  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, c.walls, true, s.plate().g_eff(s.time())};
+}
+
 void report(benchmark::State& st, long cells, double bytes_per_cell) {
   // printed as cells=<rate>/s and bytes=<rate>/s (SI prefixes)
   st.counters["cells"] = benchmark::Counter(double(cells), benchmark::Counter::kIsIterationInvariantRate);
@@ -62,8 +67,7 @@ BENCHMARK(BM_Primitives)->UseRealTime()->Unit(benchmark::kMicrosecond);
 template <int D>
 void BM_InviscidFlux(benchmark::State& st) {
   Simulation& s = state();
-  const FluxParams p{s.config().granular, s.config().numerics.limiter, s.config().numerics.riemann, s.config().walls,
-                     true, s.plate().g_eff(s.time())};
+  const FluxParams p = flux_params(s);
   for (auto _ : st) {
     inviscid_flux(s.fields(), D, p);
     Kokkos::fence();
@@ -76,8 +80,7 @@ BENCHMARK(BM_InviscidFlux<2>)->Name("BM_InviscidFlux_z")->UseRealTime()->Unit(be
 template <int D>
 void BM_ViscousFlux(benchmark::State& st) {
   Simulation& s = state();
-  const FluxParams p{s.config().granular, s.config().numerics.limiter, s.config().numerics.riemann, s.config().walls,
-                     true, s.plate().g_eff(s.time())};
+  const FluxParams p = flux_params(s);
   for (auto _ : st) {
     viscous_flux(s.fields(), D, p);
     Kokkos::fence();

@@ -8,4 +8,4 @@ scripts/setup-deps.sh
 preset=${GRANHYDRO_PRESET:-openmp}
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" -j "$(nproc)"
-ctest --preset "$preset" -j "${GRANHYDRO_TEST_JOBS:-1}" "$@"
+ctest --preset "$preset" -j "${GRANHYDRO_TEST_JOBS:-$(nproc)}" "$@"

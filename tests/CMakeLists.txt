@@ -69,5 +69,8 @@ add_test(NAME cli.bad_configs_exit_2_and_write_nothing
                  ${CMAKE_CURRENT_SOURCE_DIR}/config/bad)
 add_test(NAME cli.sigkill_during_checkpoints_then_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/kill_restart.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.signals_and_wall_limit_checkpoint_and_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/signal_and_wall_limit.sh $<TARGET_FILE:granhydro>)
 set_tests_properties(cli.bad_configs_exit_2_and_write_nothing cli.sigkill_during_checkpoints_then_restart
+                     cli.signals_and_wall_limit_checkpoint_and_restart
                      PROPERTIES LABELS regression TIMEOUT 300)

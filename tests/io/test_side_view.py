@@ -1,4 +1,4 @@
-"""tools/side_view.py on the sample snapshots: a 3D box, a quasi-2D slab (ny = 1) and a 1D column
+"""tools/side_view.py (and tools/cycle_panels.py) on the sample snapshots: a 3D box, a quasi-2D slab (ny = 1) and a 1D column
 (nx = 1), through the import API and once through the command line (default output name).
 Each PNG must exist, be non-empty and read back with the expected pixel size."""
 import os
@@ -54,6 +54,24 @@ def main():
                        capture_output=True, text=True)
     if r.returncode == 0 or "nope" not in r.stderr:
         errors.append(f"an unknown field must fail with a message, got rc {r.returncode}: {r.stderr}")
+
+    # tools/cycle_panels.py: panels of the series listed in snapshots.txt (as `granhydro run` writes it)
+    with open(os.path.join(d, "snapshots.txt"), "w") as f:
+        f.write("snap_000000.h5 0.0\nsnap_000001.h5 0.5\n")
+    import cycle_panels  # noqa: E402
+    out = cycle_panels.main([d, "--zmax", "4"])
+    if out != os.path.join(d, "cycle_panels.png") or not os.path.isfile(out) or os.path.getsize(out) == 0:
+        errors.append(f"cycle_panels.py wrote no picture ({out})")
+    else:
+        img = mpimg.imread(out)
+        if img.shape[1] != 1000 or img.shape[0] < 100:
+            errors.append(f"cycle_panels.png is {img.shape[1]} x {img.shape[0]} pixels, expected 1000 wide")
+    os.remove(os.path.join(d, "snapshots.txt"))
+    try:
+        cycle_panels.main([d])
+        errors.append("cycle_panels.py without snapshots.txt must fail")
+    except OSError:
+        pass
 
     assert side_view.middle_y_index(3, 0.75) == 1 and side_view.middle_y_index(1, 1.0) == 0
     for e in errors:

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SIGTERM and SIGINT make `granhydro run` write a checkpoint and exit with 128 + signal; the wall-time
+# limit writes one and exits 0; in each case the checkpoint restarts and the run finishes.
+set -u
+exe=$1
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
+fails=0; n=0
+config() {  # config DIR EXTRA...
+  cat <<TOML
+[grid]
+nx = 32
+nz = 64
+Lx = 32
+Lz = 32
+[run]
+cycles = 50
+max_steps = $2
+[output]
+dir = "$1"
+checkpoint_cycles = 0
+$3
+TOML
+}
+check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
+
+for sig in TERM INT; do
+  config "$work/$sig" 1000000 "" > "$work/$sig.toml"
+  "$exe" run "$work/$sig.toml" --quiet > "$work/$sig.log" 2>&1 &
+  pid=$!
+  sleep 2
+  kill -s $sig $pid; wait $pid; rc=$?
+  want=$((128 + $(kill -l $sig)))
+  check "[ $rc -eq $want ]" "SIG$sig: exit code $rc, expected $want: $(cat "$work/$sig.log")"
+  check "grep -q 'checkpoint written' '$work/$sig.log'" "SIG$sig: no checkpoint message"
+  step=$(sed -n 's/.*checkpoint written to .* at step \([0-9]*\).*/\1/p' "$work/$sig.log")
+  "$exe" run --restart "$work/$sig/checkpoint.h5" --set run.max_steps=$((step + 20)) --quiet > "$work/$sig.r.log" 2>&1
+  check "[ $? -eq 0 ] && grep -q 'step $((step + 20))' '$work/$sig.r.log'" "SIG$sig: restart from step $step failed: $(cat "$work/$sig.r.log")"
+done
+
+config "$work/wall" 1000000 "wall_limit_s = 1.0" > "$work/wall.toml"
+"$exe" run "$work/wall.toml" --quiet > "$work/wall.log" 2>&1; rc=$?
+check "[ $rc -eq 0 ]" "wall limit: exit code $rc: $(cat "$work/wall.log")"
+check "grep -q 'wall-time limit' '$work/wall.log' && [ -f '$work/wall/checkpoint.h5' ]" "wall limit: no checkpoint: $(cat "$work/wall.log")"
+echo "$((n - fails)) passed, $fails failed"
+[ $fails -eq 0 ]
