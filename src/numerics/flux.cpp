@@ -43,7 +43,7 @@ KOKKOS_INLINE_FUNCTION void physical_flux(const FaceState& s, double F[kNCons], 
 // Near hydrostatic balance (z with gravity), p and T are reconstructed and n follows from the EOS:
 // p is extrapolated along the local hydrostatic profile (dp/dz = -n g_eff) and only its deviation
 // is limited, so a layer at rest in discrete equilibrium sees identical states on both sides of
-// every face (well balanced). Elsewhere it is plain MUSCL on (n, u, T).
+// every face (well balanced). Elsewhere it is plain MUSCL on (n, u, T, p).
 template <int D>
 KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int i, int side, const Granular& g,
                                              Limiter lim, double gdz, bool wall = false) {
