@@ -4,21 +4,9 @@
 set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-cat > "$work/k.toml" <<TOML
-[grid]
-nx = 32
-nz = 64
-Lx = 32
-Lz = 32
-[run]
-cycles = 50
-max_steps = 4000
-[output]
-dir = "$work/out"
-checkpoint_cycles = 0.0005
-history_steps = 20
-TOML
-export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
+source "$(dirname "$0")/small_run.sh"
+small_config "$work/out" 4000 "checkpoint_cycles = 0.0005
+history_steps = 20" > "$work/k.toml"
 "$exe" run "$work/k.toml" --quiet > /dev/null 2>&1 &
 pid=$!
 fails=0

@@ -4,24 +4,10 @@
 set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
+source "$(dirname "$0")/small_run.sh"
 fails=0; n=0
-config() {  # config DIR EXTRA...
-  cat <<TOML
-[grid]
-nx = 32
-nz = 64
-Lx = 32
-Lz = 32
-[run]
-cycles = 50
-max_steps = $2
-[output]
-dir = "$1"
-checkpoint_cycles = 0
-$3
-TOML
-}
+config() { small_config "$1" "$2" "checkpoint_cycles = 0
+$3"; }
 check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 
 for sig in TERM INT; do
