@@ -11,6 +11,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# ccache when present (scripts/setup-deps.sh installs it): repeat CI builds compile nothing twice.
+find_program(GRANHYDRO_CCACHE ccache)
+if(GRANHYDRO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRANHYDRO_CCACHE})
+endif()
+
 option(GRANHYDRO_TESTS "Build the GoogleTest suite" ON)
 option(GRANHYDRO_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(GRANHYDRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
