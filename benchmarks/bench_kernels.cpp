@@ -93,7 +93,7 @@ BENCHMARK(BM_ViscousFlux<2>)->Name("BM_ViscousFlux_z")->UseRealTime()->Unit(benc
 void BM_UpdateStage(benchmark::State& st) {
   Simulation& s = state();
   // a zero-length step: the same work, and the state does not change between iterations
-  const StageParams p{0.0, 0.5, 0.5, s.plate().g_eff(s.time()), true, s.config().granular};
+  const StageParams p{0.0, 0.5, 0.5, s.plate().g_eff(s.time()), true};
   for (auto _ : st) {
     update_stage(s.fields(), p);
     Kokkos::fence();

@@ -6,12 +6,16 @@ namespace granhydro {
 
 GridShape grid_shape(const Grid& g) { return GridShape{g.nx, g.ny, g.nz, g.dx, g.dy, g.dz}; }
 
+const std::vector<std::string>& snapshot_field_names() {
+  static const std::vector<std::string> names = {"nu", "ux", "uy", "uz", "T", "p", "Ma", "dpdx", "dpdz"};
+  return names;
+}
+
 std::vector<HostField> snapshot_fields(const Fields& f, const Granular& g) {
   const Grid& gr = f.grid;
   auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.W);
-  const char* names[] = {"nu", "ux", "uy", "uz", "T", "p", "Ma", "dpdx", "dpdz"};
   std::vector<HostField> out;
-  for (const char* n : names) out.push_back(HostField{n, std::vector<double>(gr.cells())});
+  for (const auto& n : snapshot_field_names()) out.push_back(HostField{n, std::vector<double>(gr.cells())});
   for (int k = 0; k < gr.nz; ++k)
     for (int j = 0; j < gr.ny; ++j)
       for (int i = 0; i < gr.nx; ++i) {

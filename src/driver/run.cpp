@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "granhydro/diagnostics/snapshot_fields.hpp"
 #include "granhydro/driver/simulation.hpp"
@@ -47,10 +46,6 @@ bool owned_file(const std::string& name) {
 // The time of event m of a periodic schedule with spacing `every`, and the first m after time t.
 long next_index(double t, double every) { return long(std::floor(t / every * (1 + 1e-12))) + 1; }
 
-struct Checkpointing {
-  std::string path;
-  bool written = false;
-};
 
 class Runner {
  public:
@@ -116,15 +111,15 @@ class Runner {
         const int sig = g_signal;
         checkpoint();
         std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
-                     "  granhydro run --restart %s\n", sig, ckpt_.path.c_str(), sim_.steps(), ckpt_.path.c_str());
+                     "  granhydro run --restart %s\n", sig, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
         code = 128 + sig;
         break;
       }
       if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s) {
         checkpoint();
         std::printf("granhydro: wall-time limit of %.0f s reached: checkpoint %s at step %ld; continue with\n"
-                    "  granhydro run --restart %s\n", o.wall_limit_s, ckpt_.path.c_str(), sim_.steps(),
-                    ckpt_.path.c_str());
+                    "  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(),
+                    ckpt_path_.c_str());
         break;
       }
     }
@@ -136,7 +131,7 @@ class Runner {
     return code;
   }
 
-  const std::string& checkpoint_path() const { return ckpt_.path; }
+  const std::string& checkpoint_path() const { return ckpt_path_; }
 
  private:
   void print_start() {
@@ -204,9 +199,7 @@ class Runner {
     std::snprintf(name, sizeof name, "snap_%06ld.h5", snap_index_);
     const auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
     write_snapshot(dir_ + "/" + name, grid_shape(sim_.grid()), meta(), fields);
-    SeriesEntry e{name, sim_.time(), {}};
-    for (const auto& f : fields) e.fields.push_back(f.name);
-    series_.push_back(e);
+    series_.push_back(SeriesEntry{name, sim_.time(), snapshot_field_names()});
     ++snap_index_;
     write_xdmf_series(dir_ + "/snapshots.xmf", grid_shape(sim_.grid()), series_);
     std::ofstream idx(dir_ + "/snapshots.txt", std::ios::app);
@@ -221,14 +214,8 @@ class Runner {
     std::ifstream idx(dir_ + "/snapshots.txt");
     std::string name;
     double t;
-    std::vector<std::string> lines;
-    const auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
-    while (idx >> name >> t) {
-      if (long(series_.size()) >= snap_index_) break;
-      SeriesEntry e{name, t, {}};
-      for (const auto& f : fields) e.fields.push_back(f.name);
-      series_.push_back(e);
-    }
+    while (idx >> name >> t && long(series_.size()) < snap_index_)
+      series_.push_back(SeriesEntry{name, t, snapshot_field_names()});
     idx.close();
     std::ofstream out(dir_ + "/snapshots.txt", std::ios::trunc);
     for (const auto& e : series_) {
@@ -252,9 +239,8 @@ class Runner {
                  {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)}};
     s.config = to_toml(cfg_);
     s.version = version_string();
-    ckpt_.path = dir_ + "/checkpoint.h5";
-    write_checkpoint(ckpt_.path, s);
-    ckpt_.written = true;
+    write_checkpoint(dir_ + "/checkpoint.h5", s);
+    ckpt_path_ = dir_ + "/checkpoint.h5";
   }
 
   SimConfig cfg_;
@@ -265,7 +251,7 @@ class Runner {
   long snap_index_ = 0;
   std::vector<SeriesEntry> series_;
   std::unique_ptr<HistoryWriter> history_;
-  Checkpointing ckpt_;
+  std::string ckpt_path_;  // the last checkpoint written, empty before the first
 };
 
 int fail(int code, const std::string& msg) {

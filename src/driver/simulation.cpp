@@ -72,7 +72,7 @@ void Simulation::rhs_and_update(double t_stage, double dt, double a, double b) {
     }
   }
   KernelTimes::Scope s(times_, "update");
-  update_stage(fields_, StageParams{dt, a, b, g_eff, nc.collisional_loss, cfg_.granular});
+  update_stage(fields_, StageParams{dt, a, b, g_eff, nc.collisional_loss});
 }
 
 double Simulation::step(double dt_cap) {

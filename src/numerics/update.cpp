@@ -11,7 +11,6 @@ struct UpdateStage {
   double dt, a, b, g_eff;
   double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
   bool loss;
-  Granular g;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
     double div[kNCons] = {0, 0, 0, 0, 0};
@@ -38,7 +37,7 @@ void update_stage(const Fields& f, const StageParams& p) {
   const Grid& gr = f.grid;
   UpdateStage k{f.U, f.U0, f.W, f.F[0], f.F[1], f.F[2], gr.interior(), p.dt, p.a, p.b, p.g_eff,
                 gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                gr.active(2) ? 1.0 / gr.dz : 0.0, p.collisional_loss, p.granular};
+                gr.active(2) ? 1.0 / gr.dz : 0.0, p.collisional_loss};
   for_each_cell("update_stage", k.box, k);
 }
 

@@ -2,6 +2,7 @@
 // The fields a snapshot holds, assembled on the host from the primitive state (outputs only, never
 // on the hot path): nu, ux, uy, uz, T, p, Ma (relative to the plate: the container frame is the
 // plate's), dpdx and dpdz (centred differences; the wall ghosts are hydrostatic).
+#include <string>
 #include <vector>
 
 #include "granhydro/io/snapshot.hpp"
@@ -11,6 +12,9 @@
 namespace granhydro {
 
 std::vector<HostField> snapshot_fields(const Fields& f, const Granular& g);
+
+// The names of those fields, in that order (no state needed).
+const std::vector<std::string>& snapshot_field_names();
 
 GridShape grid_shape(const Grid& g);
 
