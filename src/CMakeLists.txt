@@ -6,6 +6,7 @@ set(GRANHYDRO_CORE_SOURCES
   numerics/primitives.cpp
   numerics/flux.cpp
   numerics/update.cpp
+  numerics/positivity.cpp
   numerics/timestep.cpp
   boundary/halo.cpp
   boundary/walls.cpp
@@ -19,6 +20,7 @@ set(GRANHYDRO_CORE_SOURCES
   io/checkpoint.cpp
   io/hdf5_util.cpp
   io/history.cpp
+  io/cycle_log.cpp
   driver/run.cpp
 )
 list(TRANSFORM GRANHYDRO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

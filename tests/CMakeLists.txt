@@ -22,6 +22,7 @@ endfunction()
 granhydro_add_tests(unit_tests unit 120
   unit/test_granular.cpp
   unit/test_granular_device.cpp
+  unit/test_mass_fraction.cpp
 )
 
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
@@ -34,6 +35,8 @@ granhydro_add_tests(verification_tests verification 600
   verification/test_shocks.cpp
   verification/test_layer.cpp
   verification/test_shaken.cpp
+  verification/test_positivity.cpp
+  verification/test_walls.cpp
 )
 
 granhydro_add_tests(long_tests long 1800
@@ -63,6 +66,7 @@ endif()
 # The program as users run it: restarts, output folders, bad configs on the command line, kills.
 granhydro_add_tests(regression_tests regression 300
   regression/test_restart.cpp
+  regression/test_cycles.cpp
 )
 add_test(NAME cli.bad_configs_exit_2_and_write_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_bad_configs.sh $<TARGET_FILE:granhydro>

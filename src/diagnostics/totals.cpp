@@ -41,31 +41,79 @@ KOKKOS_INLINE_FUNCTION double cell_quantity(const Array4& W, CellQuantity q, int
   }
 }
 
-struct MassAbove {
-  Array4 W;
-  Box box;
-  CellQuantity q;
-  double threshold, idx, idz;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    if (cell_quantity(W, q, k, j, i, idx, idz) >= threshold) m += W(PN, k, j, i);
-  }
-};
-
-struct MaxQuantity {
+// Total mass and the largest value of q, in one pass.
+struct MassAndMax {
   Array4 W;
   Box box;
   CellQuantity q;
   double idx, idz;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m, double& hi) const {
     int k, j, i;
     box.index(id, k, j, i);
-    m = dmax(m, cell_quantity(W, q, k, j, i, idx, idz));
+    m += W(PN, k, j, i);
+    hi = dmax(hi, cell_quantity(W, q, k, j, i, idx, idz));
+  }
+};
+
+// Mass-weighted histogram of q over [lo, lo + bins * width) (values past the top go to the top
+// bin): an array reduction, so the whole selection runs on the device.
+constexpr int kBins = 64;
+struct MassHistogram {
+  using value_type = double[];
+  using size_type = unsigned;
+  size_type value_count = kBins;
+  Array4 W;
+  Box box;
+  CellQuantity q;
+  double lo, inv_width, idx, idz;
+  bool top_included;  // the first level: the maximum itself falls in the top bin
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, value_type h) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    const double x = cell_quantity(W, q, k, j, i, idx, idz);
+    if (!(x >= lo)) return;
+    const double b = (x - lo) * inv_width;
+    if (b >= double(kBins) && !top_included) return;  // above this level's range: counted before
+    h[b < double(kBins - 1) ? int(b) : kBins - 1] += W(PN, k, j, i);
+  }
+  KOKKOS_INLINE_FUNCTION void init(value_type h) const {
+    for (int b = 0; b < kBins; ++b) h[b] = 0.0;
+  }
+#if KOKKOS_VERSION < 40000
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+#else
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+#endif
+    for (int b = 0; b < kBins; ++b) dst[b] += src[b];
+  }
+};
+
+// The z-momentum flux through the plate and ceiling faces: the force each wall exerts on the
+// grains (per face area; >= 0 means pushing, since a wall can only push).
+struct SumWallFlux {
+  Array4 Fz;
+  int kbot, ktop, i0, j0, ni;
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& bottom, double& top) const {
+    const int i = i0 + int(id % ni), j = j0 + int(id / ni);
+    bottom += Fz(IMZ, kbot, j, i);
+    top += Fz(IMZ, ktop, j, i);
   }
 };
 
 }  // namespace
+
+WallForces wall_forces(const Fields& f) {
+  const Grid& gr = f.grid;
+  WallForces w;
+  if (!gr.active(2)) return w;
+  const Box in = gr.interior();
+  SumWallFlux k{f.F[2], gr.gz, gr.gz + gr.nz, in.i0, in.j0, in.ni};
+  Kokkos::parallel_reduce("wall_forces", Policy(0, long(in.ni) * in.nj), k, w.plate, w.ceiling);
+  const double area = gr.dx * gr.dy;
+  w.plate *= area;
+  w.ceiling *= area;
+  return w;
+}
 
 Totals totals(const Fields& f) {
   Totals t;
@@ -86,16 +134,31 @@ double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction) {
   const Box box = gr.interior();
   const auto policy = Policy(0, box.size());
   double total = 0, hi = 0;
-  Kokkos::parallel_reduce("mass_above", policy, MassAbove{f.W, box, q, -1.0, idx, idz}, total);
-  Kokkos::parallel_reduce("max_quantity", policy, MaxQuantity{f.W, box, q, idx, idz}, Kokkos::Max<double>(hi));
+  Kokkos::parallel_reduce("mass_and_max", policy, MassAndMax{f.W, box, q, idx, idz}, total,
+                          Kokkos::Max<double>(hi));
   const double want = fraction * total;
-  double lo = 0.0;
-  // invariant: mass(q >= lo) >= want; shrink [lo, hi] to a relative width of 1e-6
-  for (int it = 0; it < 60 && hi - lo > 1e-6 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    double m = 0;
-    Kokkos::parallel_reduce("mass_above", policy, MassAbove{f.W, box, q, mid, idx, idz}, m);
-    (m >= want ? lo : hi) = mid;
+  // Histogram refinement: each level bins [lo, hi) into 64 and keeps the bin where the mass
+  // above reaches `want`; four levels narrow it to 64^-4 = 6e-8 of the maximum. Invariant:
+  // mass(q >= lo) >= want > mass(q >= hi) (up to the binning's round-off at bin edges).
+  double lo = 0.0, above = 0.0;  // `above`: mass with q >= hi
+  for (int level = 0; level < 4 && hi > lo; ++level) {
+    const double width = (hi - lo) / kBins;
+    double h[kBins];
+    Kokkos::parallel_reduce("mass_histogram", policy, MassHistogram{kBins, f.W, box, q, lo, 1.0 / width, idx, idz, level == 0},
+                            h);
+    int bin = 0;
+    double cum = above;
+    for (int b = kBins - 1; b >= 0; --b) {
+      if (cum + h[b] >= want) {
+        bin = b;
+        break;
+      }
+      cum += h[b];
+    }
+    above = cum;
+    const double new_lo = lo + bin * width;
+    hi = bin == kBins - 1 ? hi : lo + (bin + 1) * width;
+    lo = new_lo;
   }
   return lo;
 }

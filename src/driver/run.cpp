@@ -13,6 +13,7 @@
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/io/checkpoint.hpp"
 #include "granhydro/io/config_file.hpp"
+#include "granhydro/io/cycle_log.hpp"
 #include "granhydro/io/history.hpp"
 #include "granhydro/io/snapshot.hpp"
 #include "granhydro/version_info.hpp"
@@ -38,7 +39,7 @@ std::string hms(double s) {
 
 // Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
 bool owned_file(const std::string& name) {
-  return name == "config.toml" || name == "history.csv" || name == "checkpoint.h5" ||
+  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "checkpoint.h5" ||
          name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
          (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
 }
@@ -63,11 +64,24 @@ class Runner {
       c.T_floor_cells = get("T_floor_cells");
       c.energy_added = get("energy_added");
       c.cap_cells = get("cap_cells");
+      c.fallback_cells = get("fallback_cells");
+      c.step_retries = get("step_retries");
       snap_index_ = long(get("snapshot_index"));
       sim_.restore(restart->conserved, restart->time, restart->step, restart->dt, c);
       read_series();
+      ma_since_history_ = get("ma_since_history");
+      stats_ = CycleStats(period_, get("layer_weight"));
+      stats_.restore({get("cycle_index"), get("cycle_steps"), get("cycle_dt_sum"), get("cycle_ma_max"),
+                      get("cycle_plate_force_max"), get("cycle_takeoff"), get("cycle_landing"),
+                      get("cycle_fallback_start"), get("cycle_contact"), get("cycle_contact_known")},
+                     c.fallback_cells);
+    } else {
+      stats_ = CycleStats(period_, sim_.totals().mass * cfg_.drive.g);
     }
+    sim_.set_per_step_mach(true);
     history_ = std::make_unique<HistoryWriter>(dir_ + "/history.csv", restart ? sim_.steps() : -1);
+    if (period_ > 0)
+      cycles_ = std::make_unique<CycleLog>(dir_ + "/cycles.csv", restart ? stats_.current().cycle : -1);
   }
 
   int run() {
@@ -80,7 +94,7 @@ class Runner {
     const bool ckpt_timed = o.checkpoint_cycles > 0 && period_ > 0;
     if (sim_.steps() == 0) {
       if (phased && o.snapshot_from <= 0) snapshot();
-      if (o.history_steps > 0) history_->write(sim_);
+      if (o.history_steps > 0) write_history();
     }
     print_start();
     int code = 0;
@@ -97,11 +111,15 @@ class Runner {
       target = std::fmin(target, std::fmin(t_snap, t_ckpt));
       sim_.step_towards(target);
       const double t = sim_.time();
+      ma_since_history_ = std::fmax(ma_since_history_, sim_.diagnostics().ma_1pct);
+      if (cycles_ && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics().ma_1pct, sim_.diagnostics().plate_force,
+                                sim_.counters().fallback_cells))
+        cycles_->write(stats_.done());
       // an event that coincides with the end time (up to round-off) still happens
       const double tol = 1e-9 * std::fmax(period_, 1.0);
       if (std::fabs(t - t_snap) <= tol) snapshot();
       if (o.snapshot_steps > 0 && sim_.steps() % o.snapshot_steps == 0) snapshot();
-      if (o.history_steps > 0 && sim_.steps() % o.history_steps == 0) history_->write(sim_);
+      if (o.history_steps > 0 && sim_.steps() % o.history_steps == 0) write_history();
       if (std::fabs(t - t_ckpt) <= tol && t < t_end_) checkpoint();
       if (!opt_.quiet && seconds_since(last_progress) >= o.progress_s) {
         last_progress = Clock::now();
@@ -125,7 +143,7 @@ class Runner {
     }
     if (code == 0) {
       checkpoint();
-      if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) history_->write(sim_);
+      if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) write_history();
     }
     summary(seconds_since(t0), sim_.steps() - step_start);
     return code;
@@ -134,6 +152,11 @@ class Runner {
   const std::string& checkpoint_path() const { return ckpt_path_; }
 
  private:
+  void write_history() {
+    history_->write(sim_, ma_since_history_);
+    ma_since_history_ = 0;
+  }
+
   void print_start() {
     const Grid& g = sim_.grid();
     const Plate& p = sim_.plate();
@@ -171,6 +194,9 @@ class Runner {
     std::printf("  floors: nu %.0f cell-steps (mass added %.4g = %.3g%% of the layer), T %.0f; nu_cap hits %.0f\n",
                 c.nu_floor_cells, c.mass_added, 100 * c.mass_added / std::fmax(sim_.totals().mass, 1e-300),
                 c.T_floor_cells, c.cap_cells);
+    std::printf("  floor energy added %.4g; positivity fallback: %.0f first-order cell updates, %.0f steps retaken "
+                "with half the dt\n",
+                c.energy_added, c.fallback_cells, c.step_retries);
     double total = 0;
     for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
     std::printf("  %-16s %10s %7s\n", "kernel", "seconds", "share");
@@ -236,7 +262,19 @@ class Runner {
     const Counters& c = sim_.counters();
     s.scalars = {{"nu_floor_cells", c.nu_floor_cells}, {"mass_added", c.mass_added},
                  {"T_floor_cells", c.T_floor_cells},   {"energy_added", c.energy_added},
-                 {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)}};
+                 {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)},
+                 {"fallback_cells", c.fallback_cells}, {"step_retries", c.step_retries},
+                 {"ma_since_history", ma_since_history_}};
+    const CycleStats::State cs = stats_.state();
+    const double weight = stats_.weight();
+    const std::pair<const char*, double> cycle_scalars[] = {
+        {"layer_weight", weight},           {"cycle_index", cs.cycle},
+        {"cycle_steps", cs.steps},          {"cycle_dt_sum", cs.dt_sum},
+        {"cycle_ma_max", cs.ma_max},        {"cycle_plate_force_max", cs.plate_force_max},
+        {"cycle_takeoff", cs.takeoff},      {"cycle_landing", cs.landing},
+        {"cycle_fallback_start", cs.fallback_start}, {"cycle_contact", cs.contact},
+        {"cycle_contact_known", cs.contact_known}};
+    for (const auto& kv : cycle_scalars) s.scalars[kv.first] = kv.second;
     s.config = to_toml(cfg_);
     s.version = version_string();
     write_checkpoint(dir_ + "/checkpoint.h5", s);
@@ -251,6 +289,9 @@ class Runner {
   long snap_index_ = 0;
   std::vector<SeriesEntry> series_;
   std::unique_ptr<HistoryWriter> history_;
+  std::unique_ptr<CycleLog> cycles_;
+  CycleStats stats_;
+  double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
   std::string ckpt_path_;  // the last checkpoint written, empty before the first
 };
 

@@ -5,6 +5,7 @@
 
 #include "granhydro/boundary/walls.hpp"
 #include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/positivity.hpp"
 #include "granhydro/numerics/update.hpp"
 
 namespace granhydro {
@@ -31,18 +32,20 @@ void Simulation::fill_ghosts(double t) {
   if (!cfg_.grid.periodic_z) fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, g_eff);
 }
 
-void Simulation::refresh_primitives(double t) {
+void Simulation::refresh_primitives(double t) { refresh_primitives(t, counters_, 1.0); }
+
+void Simulation::refresh_primitives(double t, Counters& tally, double weight) {
   FloorReport r;
   {
     KernelTimes::Scope s(times_, "primitives");
     r = compute_primitives(fields_, cfg_.granular, cfg_.floors);
   }
   if (r.bad_cells > 0) fail_bad_state("primitives");
-  counters_.nu_floor_cells += r.nu_floor_cells;
-  counters_.mass_added += r.mass_added;
-  counters_.T_floor_cells += r.T_floor_cells;
-  counters_.energy_added += r.energy_added;
-  counters_.cap_cells += r.cap_cells;
+  tally.nu_floor_cells += r.nu_floor_cells;
+  tally.mass_added += weight * r.mass_added;
+  tally.T_floor_cells += r.T_floor_cells;
+  tally.energy_added += weight * r.energy_added;
+  tally.cap_cells += r.cap_cells;
   fill_ghosts(t);
 }
 
@@ -56,7 +59,8 @@ void Simulation::fail_bad_state(const char* where) {
   throw SolverError(msg);
 }
 
-void Simulation::rhs_and_update(double t_stage, double dt, double a, double b) {
+bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight,
+                                Counters& tally, double& plate, double& ceiling) {
   const NumericsConfig& nc = cfg_.numerics;
   const double g_eff = plate_.g > 0 ? plate_.g_eff(t_stage) : 0.0;
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
@@ -71,8 +75,43 @@ void Simulation::rhs_and_update(double t_stage, double dt, double a, double b) {
       viscous_flux(fields_, d, fp);
     }
   }
-  KernelTimes::Scope s(times_, "update");
-  update_stage(fields_, StageParams{dt, a, b, g_eff, nc.collisional_loss});
+  double flagged;
+  {
+    KernelTimes::Scope s(times_, "update");
+    flagged = update_stage(fields_, StageParams{dt, a, b, g_eff, nc.collisional_loss});
+  }
+  bool ok = true;
+  if (flagged > 0) {
+    KernelTimes::Scope s(times_, "positivity_fallback");
+    const FallbackParams pp{cfg_.granular, dt, a, b, g_eff, nc.collisional_loss, !cfg_.grid.periodic_z};
+    const FallbackReport rep = positivity_fallback(fields_, *halo_, pp, flagged);
+    tally.fallback_cells += rep.cells;
+    ok = rep.unresolved == 0;
+  }
+  if (!cfg_.grid.periodic_z && fields_.grid.active(2)) {
+    // The wall fluxes of this stage enter the step with the stage's weight in the RK combination.
+    const WallForces w = wall_forces(fields_);
+    plate += flux_weight * w.plate;
+    ceiling += flux_weight * w.ceiling;
+  }
+  return ok;
+}
+
+bool Simulation::try_step(double dt, Counters& tally) {
+  const NumericsConfig& nc = cfg_.numerics;
+  double plate = 0, ceiling = 0;
+  if (nc.integrator == Integrator::euler) {
+    if (!rhs_and_update(t_, dt, 0.0, 1.0, 1.0, tally, plate, ceiling)) return false;
+  } else {
+    // Heun: U = U0/2 + (U1 + dt L(U1))/2 = U0 + dt (L(U0) + L(U1))/2, so each stage's fluxes
+    // weigh 1/2, and a floor applied to U1 keeps half its weight.
+    if (!rhs_and_update(t_, dt, 0.0, 1.0, 0.5, tally, plate, ceiling)) return false;
+    refresh_primitives(t_ + dt, tally, 0.5);
+    if (!rhs_and_update(t_ + dt, dt, 0.5, 0.5, 0.5, tally, plate, ceiling)) return false;
+  }
+  diag_.plate_force = plate;
+  diag_.ceiling_force = ceiling;
+  return true;
 }
 
 double Simulation::step(double dt_cap) {
@@ -84,7 +123,7 @@ double Simulation::step(double dt_cap) {
   double dt = limits_.dt(nc.cfl, nc.cfl_diffusive);
   if (step_ > 0 && dt_last_ > 0) dt = std::fmin(dt, nc.dt_growth * dt_last_);
   dt = std::fmin(dt, nc.dt_max);
-  const double dt_free = dt;  // before landing on an output time: the growth cap starts from this
+  double dt_free = dt;  // before landing on an output time: the growth cap starts from this
   dt = std::fmin(dt, dt_cap);
   if (!(dt_free >= nc.dt_min)) {
     char msg[400];
@@ -95,21 +134,39 @@ double Simulation::step(double dt_cap) {
                   limits_.cooling);
     throw SolverError(msg);
   }
-  if (nc.integrator == Integrator::euler) {
-    rhs_and_update(t_, dt, 0.0, 1.0);
-  } else {
-    {
-      KernelTimes::Scope s(times_, "update");
-      Kokkos::deep_copy(fields_.U0, fields_.U);
+  {
+    KernelTimes::Scope s(times_, "update");
+    Kokkos::deep_copy(fields_.U0, fields_.U);  // the RK base, and where a retaken step restarts
+  }
+  constexpr int kMaxRetries = 30;
+  for (int attempt = 0;; ++attempt) {
+    Counters tally;
+    if (try_step(dt, tally)) {
+      refresh_primitives(t_ + dt, tally, 1.0);
+      counters_.nu_floor_cells += tally.nu_floor_cells;
+      counters_.mass_added += tally.mass_added;
+      counters_.T_floor_cells += tally.T_floor_cells;
+      counters_.energy_added += tally.energy_added;
+      counters_.cap_cells += tally.cap_cells;
+      counters_.fallback_cells += tally.fallback_cells;
+      break;
     }
-    rhs_and_update(t_, dt, 0.0, 1.0);
-    refresh_primitives(t_ + dt);
-    rhs_and_update(t_ + dt, dt, 0.5, 0.5);
+    // The first-order fallback is positivity-preserving only under its CFL condition on the
+    // stage's own state; a second stage faster than the first can break it. Retake the step
+    // from U0 with half the dt (what it added to the state is discarded with it).
+    if (attempt == kMaxRetries) fail_bad_state("positivity fallback, step retaken 30 times");
+    counters_.step_retries += 1;
+    Kokkos::deep_copy(fields_.U, fields_.U0);
+    Counters discard;
+    refresh_primitives(t_, discard, 0.0);
+    dt *= 0.5;
+    dt_free = std::fmin(dt_free, dt);
   }
   t_ += dt;
   ++step_;
   dt_last_ = dt_free;
-  refresh_primitives(t_);
+  dt_taken_ = dt;
+  if (per_step_mach_) diag_.ma_1pct = mass_fraction_max(CellQuantity::mach);
   return dt;
 }
 

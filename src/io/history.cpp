@@ -1,6 +1,7 @@
 #include "granhydro/io/history.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -12,8 +13,9 @@ namespace granhydro {
 
 namespace {
 constexpr const char* kHeader =
-    "step,time,cycle,dt,mass,momentum_x,momentum_y,momentum_z,energy,kinetic,ma_max_1pct,"
-    "nu_floor_cells,floor_mass_added,T_floor_cells,cap_cells\n";
+    "step,time,cycle,dt,mass,momentum_x,momentum_y,momentum_z,energy,kinetic,ma_1pct,ma_max_1pct,"
+    "plate_force,nu_floor_cells,floor_mass_added,floor_energy_added,T_floor_cells,cap_cells,fallback_cells,"
+    "step_retries\n";
 
 [[noreturn]] void fail(const std::string& path, const char* what) {
   throw IoError("history file " + path + ": " + what + ": " + std::strerror(errno));
@@ -43,14 +45,17 @@ HistoryWriter::~HistoryWriter() {
   if (f_) std::fclose(f_);
 }
 
-void HistoryWriter::write(Simulation& sim) {
+void HistoryWriter::write(Simulation& sim, double ma_max) {
   const Totals t = sim.totals();
   const Counters& c = sim.counters();
   const double ma = sim.mass_fraction_max(CellQuantity::mach);
-  if (std::fprintf(f_, "%ld,%.17g,%.9g,%.9g,%.17g,%.9g,%.9g,%.9g,%.17g,%.9g,%.6g,%.0f,%.9g,%.0f,%.0f\n", sim.steps(),
-                   sim.time(), sim.plate().cycles(sim.time()), sim.last_dt(), t.mass, t.momentum[0],
-                   t.momentum[1], t.momentum[2], t.energy, t.kinetic, ma, c.nu_floor_cells, c.mass_added,
-                   c.T_floor_cells, c.cap_cells) < 0 ||
+  if (std::fprintf(f_,
+                   "%ld,%.17g,%.9g,%.9g,%.17g,%.9g,%.9g,%.9g,%.17g,%.9g,%.6g,%.6g,%.9g,%.0f,%.9g,%.9g,%.0f,%.0f,%.0f,"
+                   "%.0f\n",
+                   sim.steps(), sim.time(), sim.plate().cycles(sim.time()), sim.last_dt(), t.mass, t.momentum[0],
+                   t.momentum[1], t.momentum[2], t.energy, t.kinetic, ma, std::fmax(ma, ma_max),
+                   sim.diagnostics().plate_force, c.nu_floor_cells, c.mass_added, c.energy_added, c.T_floor_cells,
+                   c.cap_cells, c.fallback_cells, c.step_retries) < 0 ||
       std::fflush(f_) != 0)
     fail(path_, "write failed");
 }

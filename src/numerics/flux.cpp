@@ -197,7 +197,17 @@ struct ViscousFlux {
       energy -= tau * u_face;
     }
     double q = -kap * grad(PT, k, j, i, D);
-    if (D == 2 && sink && (k == kbot || k == ktop)) {
+    const bool wall = D == 2 && (k == kbot || k == ktop);
+    if (wall) {
+      // A wall can only push: the *total* normal momentum flux (the inviscid wall pressure plus
+      // the viscous normal stress -(lambda + 4mu/3) du_z/dz) is clipped at >= 0, or a layer
+      // lifting off the plate would be pulled back by its own viscous stress. The wall is at rest,
+      // so it does no work whatever force it exerts: no stress-work flux through it (the mirrored
+      // ghosts make it zero already; written out so the clip cannot change it).
+      F(IMZ, k, j, i) = dmax(F(IMZ, k, j, i), 0.0);
+      energy = 0.0;
+    }
+    if (D == 2 && sink && wall) {
       // Inelastic wall (brief §4): energy flux (1 - e_w^2) g0 n T sqrt(T/(2 pi)) into the wall.
       const int kin = k == kbot ? k : k - 1;
       const double n = W(PN, kin, j, i), T = W(PT, kin, j, i);

@@ -10,13 +10,17 @@ struct Limits {
   bool transport, loss;
   Granular g;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co,
+                                         double& rx, double& ry, double& rz) const {
     int k, j, i;
     box.index(id, k, j, i);
     const double n = W(PN, k, j, i), c = W(PC, k, j, i), T = W(PT, k, j, i);
-    const double rate = (dabs(W(PVX, k, j, i)) + c) * idx + (dabs(W(PVY, k, j, i)) + c) * idy +
-                        (dabs(W(PVZ, k, j, i)) + c) * idz;
-    ac = dmin(ac, 1.0 / rate);
+    const double ax = (dabs(W(PVX, k, j, i)) + c) * idx, ay = (dabs(W(PVY, k, j, i)) + c) * idy,
+                 az = (dabs(W(PVZ, k, j, i)) + c) * idz;
+    ac = dmin(ac, 1.0 / (ax + ay + az));
+    rx = dmax(rx, ax);
+    ry = dmax(ry, ay);
+    rz = dmax(rz, az);
     if (transport) {
       const double Dv = ((4.0 / 3.0) * W(PMU, k, j, i) + W(PLAM, k, j, i)) / n;
       const double Dt = 2.0 * W(PKAP, k, j, i) / (3.0 * n);
@@ -34,7 +38,7 @@ struct Limits {
 
 double StepLimits::dt(double cfl, double cfl_diffusive) const {
   const double diff = dmin(dmin(viscous, thermal), cooling);
-  return dmin(cfl * acoustic, cfl_diffusive * diff);
+  return dmin(dmin(cfl * acoustic, cfl_diffusive * diff), positivity);
 }
 
 StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss) {
@@ -43,9 +47,12 @@ StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool 
                iz = gr.active(2) ? 1.0 / gr.dz : 0.0;
   Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, g};
   StepLimits s;
+  double rx = 0, ry = 0, rz = 0;
   Kokkos::parallel_reduce("step_limits", Policy(0, k.box.size()), k,
                           Kokkos::Min<double>(s.acoustic), Kokkos::Min<double>(s.viscous),
-                          Kokkos::Min<double>(s.thermal), Kokkos::Min<double>(s.cooling));
+                          Kokkos::Min<double>(s.thermal), Kokkos::Min<double>(s.cooling),
+                          Kokkos::Max<double>(rx), Kokkos::Max<double>(ry), Kokkos::Max<double>(rz));
+  s.positivity = 1.0 / (rx + ry + rz);
   return s;
 }
 

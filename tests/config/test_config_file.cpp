@@ -107,7 +107,7 @@ SimConfig every_member_changed() {
   c.drive.fstar = 0.5;
   c.drive.H = 1e15;  // the first value printed in exponent form
   c.drive.g = 0.0;
-  c.walls.slip = WallSlip::free_slip;
+  c.walls.slip = WallSlip::no_slip;
   c.walls.thermal = WallThermal::inelastic;
   c.walls.e_wall = 0.95;
   c.floors.nu_floor = 1e-9;
@@ -193,7 +193,7 @@ TEST(ConfigRoundTrip, ToTomlWritesEveryKeyAsToml) {
   EXPECT_NE(t.find("\nell_max = 10.0\n"), std::string::npos);
   EXPECT_NE(t.find("\nnu_floor = 1e-06\n"), std::string::npos);
   EXPECT_NE(t.find("\nsnapshot_to = 1e+30\n"), std::string::npos);
-  EXPECT_NE(t.find("\nslip = \"no_slip\"\n"), std::string::npos);
+  EXPECT_NE(t.find("\nslip = \"free_slip\"\n"), std::string::npos);
   EXPECT_NE(t.find("\nintegrator = \"rk2\"\n"), std::string::npos);
   EXPECT_NE(t.find("\ntransport = true\n"), std::string::npos);
   EXPECT_NE(t.find("\ncfl = 0.4\n"), std::string::npos);

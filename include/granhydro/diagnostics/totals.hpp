@@ -13,11 +13,20 @@ struct Totals {
 
 Totals totals(const Fields& f);
 
+// Force of the plate and of the ceiling on the grains, from the z-momentum flux through the wall
+// faces last written into Fields::F[2] (both >= 0: a wall pushes, it never pulls). The plate's
+// pushes up, the ceiling's down.
+struct WallForces {
+  double plate = 0, ceiling = 0;
+};
+WallForces wall_forces(const Fields& f);
+
 // Quantities of the 1%-of-mass statistic, evaluated per cell from W.
 enum class CellQuantity { mach, abs_dpdx, abs_dpdz, abs_ux };
 
 // The largest value q* such that the cells with q >= q* hold at least `fraction` of the total mass
-// (a mass-weighted upper percentile; BD11 takes fraction = 0.01). Bisection with parallel_reduce,
+// (a mass-weighted upper percentile; BD11 takes fraction = 0.01). Histogram refinement (one pass for
+// the total and the maximum, then four 64-bin passes, to 6e-8 of the maximum) with parallel_reduce,
 // so no field leaves the device. W must be current and its ghosts filled (gradients use them).
 double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction = 0.01);
 

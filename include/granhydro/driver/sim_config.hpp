@@ -30,7 +30,7 @@ struct DriveConfig {
 };
 
 struct WallConfig {
-  WallSlip slip = WallSlip::no_slip;
+  WallSlip slip = WallSlip::free_slip;  // frictionless grains on a smooth wall: no wall shear
   WallThermal thermal = WallThermal::adiabatic;
   double e_wall = 0.7;  // wall restitution for the inelastic sink
 };

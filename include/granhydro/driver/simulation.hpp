@@ -25,8 +25,20 @@ struct SolverError : std::runtime_error {
 };
 
 // Accumulated since the start of the run (and carried through checkpoints).
+// Mass and energy are what actually entered the state: a floor applied between RK stages counts
+// with the weight the final combination gives it (1/2 for SSP-RK2), so mass_added is the measured
+// change of the total mass. Cell counts are events (every cell raised, at every stage).
 struct Counters {
   double nu_floor_cells = 0, mass_added = 0, T_floor_cells = 0, energy_added = 0, cap_cells = 0;
+  double fallback_cells = 0;  // cell updates redone first-order by the positivity fallback
+  double step_retries = 0;    // steps retaken with half the dt (fallback still inadmissible)
+};
+
+// Per-step diagnostics of the last step (on the device, no field copied to the host).
+struct StepDiagnostics {
+  double plate_force = 0;    // force of the plate on the grains over the step (RK-weighted), >= 0
+  double ceiling_force = 0;  // force of the ceiling on the grains, >= 0 (pushing down)
+  double ma_1pct = 0;        // 1%-of-mass Mach number after the step (when enabled)
 };
 
 // A primitive state at a point, for tests and custom set-ups: n, velocity, T.
@@ -50,12 +62,16 @@ class Simulation {
 
   double time() const { return t_; }
   long steps() const { return step_; }
-  double last_dt() const { return dt_last_; }
+  double last_dt() const { return dt_last_; }          // the last step's dt before landing cuts
+  double last_dt_taken() const { return dt_taken_; }   // the dt the last step actually took
   const Grid& grid() const { return fields_.grid; }
   const Plate& plate() const { return plate_; }
   const SimConfig& config() const { return cfg_; }
   const Counters& counters() const { return counters_; }
   const StepLimits& limits() const { return limits_; }
+  const StepDiagnostics& diagnostics() const { return diag_; }
+  // Evaluate the 1%-mass Mach number after every step (off by default: tests that do not need it).
+  void set_per_step_mach(bool on) { per_step_mach_ = on; }
   KernelTimes& kernel_times() { return times_; }
   const Fields& fields() const { return fields_; }
 
@@ -72,19 +88,27 @@ class Simulation {
   void restore(const std::vector<double>& u, double t, long step, double dt_last, const Counters& c);
 
  private:
-  void refresh_primitives(double t);  // W from U, ghosts filled for time t; checks the state
+  // W from U, ghosts filled for time t; checks the state. Floors are added to `tally` with the
+  // weight the rest of the step gives the state (1 at the end of a step).
+  void refresh_primitives(double t, Counters& tally, double weight);
+  void refresh_primitives(double t);  // into counters_, weight 1
   void fill_ghosts(double t);
-  void rhs_and_update(double t_stage, double dt, double a, double b);
+  // One stage; false when the positivity fallback left a cell inadmissible (the step is retaken).
+  bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally,
+                      double& plate, double& ceiling);
+  bool try_step(double dt, Counters& tally);
   [[noreturn]] void fail_bad_state(const char* where);
 
   SimConfig cfg_;
   Fields fields_;
   std::unique_ptr<HaloExchange> halo_;
   Plate plate_;
-  double t_ = 0, dt_last_ = 0;
+  double t_ = 0, dt_last_ = 0, dt_taken_ = 0;
   long step_ = 0;
   Counters counters_;
   StepLimits limits_;
+  StepDiagnostics diag_;
+  bool per_step_mach_ = false;
   KernelTimes times_;
 };
 

@@ -17,7 +17,9 @@ class HistoryWriter {
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
 
-  void write(Simulation& sim);  // throws IoError (disk full included)
+  // ma_max: the largest 1%-mass Mach number of the steps since the previous line (the line's own
+  // state is included). Throws IoError (disk full included).
+  void write(Simulation& sim, double ma_max = 0.0);
 
  private:
   std::string path_;

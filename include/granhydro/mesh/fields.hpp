@@ -24,12 +24,14 @@ struct Fields {
   Array4 U0;    // copy at the start of a step (RK stages)
   Array4 W;     // primitives of U, ghosts filled by the boundary conditions
   Array4 F[3];  // face fluxes in x, y, z (only active directions are allocated)
+  Array4 flag;  // (1, k, j, i): the positivity-fallback round a cell was flagged in, 0 = none
 
   explicit Fields(const Grid& g) : grid(g) {
     const int NX = g.NX(), NY = g.NY(), NZ = g.NZ();
     U = Array4("U", int(kNCons), NZ, NY, NX);
     U0 = Array4("U0", int(kNCons), NZ, NY, NX);
     W = Array4("W", int(kNPrim), NZ, NY, NX);
+    flag = Array4("fallback_flag", 1, NZ, NY, NX);
     const char* names[3] = {"Fx", "Fy", "Fz"};
     for (int d = 0; d < 3; ++d)
       if (g.active(d)) F[d] = Array4(std::string(names[d]), int(kNCons), NZ, NY, NX);

@@ -10,7 +10,10 @@ struct StepLimits {
   double viscous = 1e300;   // 1 / (2 D_v sum_d 1/dx_d^2), D_v = (4mu/3 + lambda)/n
   double thermal = 1e300;   // same with D_T = 2 kappa/(3 n)
   double cooling = 1e300;   // (3/2) n T / gamma
-  // dt = min(cfl * acoustic, cfl_diffusive * min(viscous, thermal, cooling))
+  // 1 / sum_d max_cells (|u_d| + c)/dx_d: the first-order fallback is positivity-preserving for
+  // dt up to this (numerics/positivity). It binds only in 2D/3D when cfl > 1/dims.
+  double positivity = 1e300;
+  // dt = min(cfl * acoustic, cfl_diffusive * min(viscous, thermal, cooling), positivity)
   double dt(double cfl, double cfl_diffusive) const;
 };
 

@@ -14,6 +14,8 @@ struct StageParams {
   bool collisional_loss = true;  // gamma itself comes from W (PGAM), set by the primitives kernel
 };
 
-void update_stage(const Fields& f, const StageParams& p);
+// Writes the admissible candidates (n > 0, internal energy > 0, finite) and flags the others in
+// Fields::flag for the positivity fallback; returns the number of flagged cells.
+double update_stage(const Fields& f, const StageParams& p);
 
 }  // namespace granhydro

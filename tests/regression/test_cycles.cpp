@@ -1,0 +1,87 @@
+// cycles.csv: BD11's Ma_max is the maximum over *every* step of a cycle of the 1%-mass Mach number,
+// so it must not depend on how often history lines are written (before the fix it was sampled only
+// on history lines, every 100-1000 steps, while it changes several-fold within 0.1 cycle).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "granhydro/driver/run.hpp"
+
+using namespace granhydro;
+
+namespace {
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> r;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) r.push_back(cell);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return int(i);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+int run_column(const std::string& dir, int history_steps) {
+  char tmpl[] = "/tmp/granhydro_cycles_XXXXXX";
+  const std::string root = mkdtemp(tmpl);
+  std::ofstream(root + "/c.toml") << "[grid]\nnx = 1\nny = 1\nnz = 40\nLx = 1\nLy = 1\nLz = 40\n"
+                                     "[drive]\nGamma = 3.0\n[run]\ncycles = 3\n[output]\ndir = \""
+                                  << dir << "\"\nhistory_steps = " << history_steps << "\ncheckpoint_cycles = 0\n";
+  RunOptions o;
+  o.config_path = root + "/c.toml";
+  o.overwrite = true;
+  o.quiet = true;
+  return run_program(o);
+}
+
+}  // namespace
+
+TEST(Cycles, MaMaxIsOverEveryStepAndIndependentOfTheHistoryInterval) {
+  char tmpl[] = "/tmp/granhydro_cycles_out_XXXXXX";
+  const std::string root = mkdtemp(tmpl);
+  ASSERT_EQ(run_column(root + "/every", 1), 0);
+  ASSERT_EQ(run_column(root + "/sparse", 1000), 0);
+  const auto every = read_csv(root + "/every/cycles.csv"), sparse = read_csv(root + "/sparse/cycles.csv");
+  ASSERT_EQ(every.size(), 4u) << "a header and three cycles";
+  ASSERT_EQ(every, sparse) << "cycles.csv depends on output.history_steps";
+  // ... and equals the maximum of the per-step values the history file holds at every step
+  const auto h = read_csv(root + "/every/history.csv");
+  const int ic = column(h[0], "cycle"), im = column(h[0], "ma_1pct");
+  const int cm = column(every[0], "ma_max_1pct"), cs = column(every[0], "steps");
+  for (int c = 0; c < 3; ++c) {
+    double m = 0;
+    long steps = 0;
+    for (size_t r = 2; r < h.size(); ++r) {  // row 1 is the initial state, before any step
+      const double cyc = std::atof(h[r][ic].c_str());
+      if (cyc > c && cyc <= c + 1 + 1e-9) {
+        m = std::max(m, std::atof(h[r][im].c_str()));
+        ++steps;
+      }
+    }
+    EXPECT_NEAR(std::atof(every[c + 1][cm].c_str()), m, 1e-5 * m) << "cycle " << c;
+    EXPECT_EQ(std::atol(every[c + 1][cs].c_str()), steps) << "cycle " << c;
+  }
+  // the sparse history's own maximum column covers every step since its previous line
+  const auto hs = read_csv(root + "/sparse/history.csv");
+  const int jm = column(hs[0], "ma_max_1pct");
+  double sparse_max = 0;
+  for (size_t r = 1; r < hs.size(); ++r) sparse_max = std::max(sparse_max, std::atof(hs[r][jm].c_str()));
+  double all = 0;
+  for (size_t r = 1; r < every.size(); ++r) all = std::max(all, std::atof(every[r][cm].c_str()));
+  EXPECT_NEAR(sparse_max, all, 1e-5 * all);
+}

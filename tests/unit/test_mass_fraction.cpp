@@ -1,0 +1,52 @@
+// The 1%-of-mass maximum (BD11 §IV) by histogram refinement on the device equals the exact value
+// from sorting the cells on the host, to the refinement's resolution.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "granhydro/driver/simulation.hpp"
+
+using namespace granhydro;
+
+TEST(MassFraction, HistogramRefinementEqualsTheSortedExactValue) {
+  SimConfig c;
+  c.grid = GridConfig{24, 1, 30, 24.0, 1.0, 30.0, true};
+  c.drive.g = 0.0;
+  c.drive.Gamma = 0.0;
+  Simulation sim(c);
+  unsigned s = 12345;
+  auto rnd = [&s] { s = s * 1103515245u + 12345u; return double(s % 1000003u) / 1000003.0; };
+  sim.set_state([&](double, double, double) {
+    PointState p;
+    p.n = 0.01 + rnd();
+    p.T = 0.01 + rnd();
+    p.u[0] = 3 * (rnd() - 0.5);
+    p.u[2] = 5 * rnd() * rnd();
+    return p;
+  });
+  const auto n = sim.primitive(PN), ux = sim.primitive(PVX), uy = sim.primitive(PVY), uz = sim.primitive(PVZ),
+             cs = sim.primitive(PC);
+  std::vector<size_t> order(n.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<double> ma(n.size());
+  for (size_t i = 0; i < n.size(); ++i) ma[i] = std::sqrt(ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]) / cs[i];
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ma[a] > ma[b]; });
+  const double total = std::accumulate(n.begin(), n.end(), 0.0);
+  for (double fraction : {0.01, 0.1, 0.5}) {
+    double m = 0, exact = 0;
+    for (size_t i : order) {
+      m += n[i];
+      if (m >= fraction * total) {
+        exact = ma[i];
+        break;
+      }
+    }
+    // four 64-bin levels resolve the value to 64^-4 = 6e-8 of the maximum, from below
+    const double got = sim.mass_fraction_max(CellQuantity::mach, fraction), top = ma[order[0]];
+    EXPECT_LE(got, exact) << fraction;
+    EXPECT_NEAR(got, exact, 1e-7 * top) << fraction;
+  }
+}
