@@ -20,6 +20,8 @@ set(GRANHYDRO_CORE_SOURCES
   io/hdf5_util.cpp
   io/history.cpp
   driver/run.cpp
+  driver/eos_program.cpp
+  driver/memory.cpp
 )
 list(TRANSFORM GRANHYDRO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 

@@ -1,42 +1,64 @@
 // granhydro command-line front end. Subcommands:
 //   run CONFIG.toml [--set section.key=value ...] [--overwrite] | run --restart CHECKPOINT.h5
 //   check CONFIG.toml [--set ...]   validate and print the resolved configuration
-//   eos-table   the equation of state and transport coefficients over nu (CSV and a printed table)
+//   eos-table [CONFIG.toml] [--set granular.e=0.9 ...]   the EOS and transport coefficients over nu
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
+#include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
+#include <exception>
 #include <iostream>
+#include <new>
 
+#include "granhydro/driver/eos_program.hpp"
 #include "granhydro/driver/run.hpp"
-#include "granhydro/physics/eos_table.hpp"
 #include "granhydro/version_info.hpp"
 
 namespace {
 
-struct EosOptions {
-  double e = 0.7, T = 1.0, nu_lo = 1e-3, nu_hi = 0.64;
-  int rows = 25;
-  bool linear = false;
-  std::string csv = "eos_table.csv";
+// While alive, file descriptor 1 (stdout) is a copy of 2 (stderr): whatever Kokkos prints while
+// it initializes or finalizes (e.g. its OMP_PROC_BIND warning, on std::cout) goes to stderr, so
+// stdout holds only the program's own output (`granhydro eos-table --csv - > table.csv`).
+class StdoutToStderr {
+ public:
+  StdoutToStderr() {
+    std::cout.flush();
+    std::fflush(stdout);
+    saved_ = dup(1);
+    if (saved_ >= 0) dup2(2, 1);
+  }
+  ~StdoutToStderr() {
+    std::cout.flush();
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      dup2(saved_, 1);
+      close(saved_);
+    }
+  }
+  StdoutToStderr(const StdoutToStderr&) = delete;
+  StdoutToStderr& operator=(const StdoutToStderr&) = delete;
+
+ private:
+  int saved_ = -1;
 };
 
-int run_eos_table(const EosOptions& o) {
-  granhydro::Granular g;
-  g.e = o.e;
-  const auto rows = granhydro::eos_table(g, o.T, o.nu_lo, o.nu_hi, o.rows, !o.linear);
-  std::printf("Equation of state and transport at e = %g, T = %g (sigma = M = 1)\n", o.e, o.T);
-  granhydro::print_eos_table(std::cout, rows);
-  std::ofstream out(o.csv);
-  granhydro::write_eos_csv(out, rows);
-  out.close();
-  if (!out) {
-    std::fprintf(stderr, "error: could not write %s\n", o.csv.c_str());
-    return 1;
+struct KokkosSession {
+  KokkosSession(int& argc, char** argv) {
+    StdoutToStderr quiet;
+    Kokkos::initialize(argc, argv);
   }
-  std::printf("wrote %s (%d rows)\n", o.csv.c_str(), o.rows);
-  return 0;
+  ~KokkosSession() {
+    StdoutToStderr quiet;
+    Kokkos::finalize();
+  }
+  KokkosSession(const KokkosSession&) = delete;
+  KokkosSession& operator=(const KokkosSession&) = delete;
+};
+
+int error(const std::string& msg) {
+  std::fprintf(stderr, "granhydro: error: %s\n", msg.c_str());
+  return 1;
 }
 
 }  // namespace
@@ -51,7 +73,8 @@ int main(int argc, char** argv) {
   auto* cmd_run = app.add_subcommand("run", "Run a simulation from a TOML config, or continue one from a checkpoint");
   cmd_run->add_option("config", run.config_path, "TOML configuration file");
   cmd_run->add_option("--set", run.overrides, "override a key: section.key=value (repeatable)");
-  cmd_run->add_option("--restart", run.restart_path, "continue from this checkpoint (its config is used)");
+  cmd_run->add_option("--restart", run.restart_path,
+                      "continue from this checkpoint with its config; only run.* and output.* may be --set");
   cmd_run->add_flag("--overwrite", run.overwrite, "replace the run in an existing, non-empty output folder");
   cmd_run->add_flag("--quiet", run.quiet, "no progress lines");
 
@@ -61,15 +84,20 @@ int main(int argc, char** argv) {
   cmd_check->add_option("config", check_path, "TOML configuration file")->required();
   cmd_check->add_option("--set", check_overrides, "override a key: section.key=value (repeatable)");
 
-  EosOptions eos;
-  auto* cmd_eos = app.add_subcommand("eos-table", "Tabulate p, c, mu, lambda, kappa, gamma, ell over nu");
-  cmd_eos->add_option("--e", eos.e, "restitution coefficient")->check(CLI::Range(0.0, 1.0));
-  cmd_eos->add_option("--T", eos.T, "granular temperature (M g sigma)")->check(CLI::PositiveNumber);
-  cmd_eos->add_option("--nu-min", eos.nu_lo, "smallest volume fraction")->check(CLI::Range(1e-12, 0.65));
-  cmd_eos->add_option("--nu-max", eos.nu_hi, "largest volume fraction")->check(CLI::Range(1e-12, 0.65));
-  cmd_eos->add_option("--rows", eos.rows, "number of rows")->check(CLI::Range(1, 100000));
+  granhydro::EosTableOptions eos;
+  std::string eos_e;
+  auto* cmd_eos = app.add_subcommand(
+      "eos-table", "Print p, c, mu, lambda, kappa, gamma, ell over nu, with a run's physics keys and defaults");
+  cmd_eos->add_option("config", eos.config_path, "TOML configuration file (its [granular] section is used)");
+  cmd_eos->add_option("--set", eos.overrides, "override a key: section.key=value, e.g. granular.e=0.9 (repeatable)");
+  cmd_eos->add_option("--e", eos_e, "restitution coefficient: short for --set granular.e=E");
+  cmd_eos->add_option("--T", eos.T, "granular temperature (M g sigma); default 1");
+  cmd_eos->add_option("--nu-min", eos.nu_lo, "smallest volume fraction; default 0.001");
+  cmd_eos->add_option("--nu-max", eos.nu_hi, "largest volume fraction; default 0.64");
+  cmd_eos->add_option("--rows", eos.rows, "number of rows; default 25");
   cmd_eos->add_flag("--linear", eos.linear, "linear instead of logarithmic spacing in nu");
-  cmd_eos->add_option("--csv", eos.csv, "CSV file to write");
+  cmd_eos->add_option("--csv", eos.csv, "also write the table as CSV to this file ('-': CSV on stdout instead)");
+  cmd_eos->add_flag("--overwrite", eos.overwrite, "replace an existing CSV file");
 
   try {
     app.parse(argc, argv);
@@ -80,14 +108,27 @@ int main(int argc, char** argv) {
     std::printf("%s\n", granhydro::version_string().c_str());
     return 0;
   }
-  if (*cmd_check) return granhydro::check_program(check_path, check_overrides);
-  if (*cmd_run && run.config_path.empty() == run.restart_path.empty()) {
-    std::fprintf(stderr, "granhydro: error: run needs either CONFIG.toml or --restart CHECKPOINT.h5, not both\n");
-    return 2;
+  // Allocation failures (std::bad_alloc, Kokkos's allocation exceptions) and anything else thrown
+  // end in one clean message, never in std::terminate.
+  try {
+    if (*cmd_check) return granhydro::check_program(check_path, check_overrides);
+    if (*cmd_eos) {
+      if (!eos_e.empty()) eos.overrides.insert(eos.overrides.begin(), "granular.e=" + eos_e);
+      return granhydro::eos_table_program(eos);
+    }
+    if (*cmd_run && run.config_path.empty() == run.restart_path.empty()) {
+      std::fprintf(stderr, "granhydro: error: run needs either CONFIG.toml or --restart CHECKPOINT.h5, not both\n");
+      return 2;
+    }
+    if (*cmd_run) {
+      KokkosSession kokkos(argc, argv);
+      return granhydro::run_program(run);
+    }
+  } catch (const std::bad_alloc& e) {
+    return error(std::string("out of memory: ") + e.what());
+  } catch (const std::exception& e) {
+    return error(e.what());
   }
-  Kokkos::ScopeGuard guard(argc, argv);
-  if (*cmd_run) return granhydro::run_program(run);
-  if (*cmd_eos) return run_eos_table(eos);
   std::printf("%s\n", app.help().c_str());
   return 0;
 }

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <new>
 
 #include "granhydro/diagnostics/snapshot_fields.hpp"
+#include "granhydro/driver/memory.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/io/checkpoint.hpp"
 #include "granhydro/io/config_file.hpp"
@@ -84,7 +86,10 @@ class Runner {
     }
     print_start();
     int code = 0;
-    while (sim_.time() < t_end_ && !(cfg_.run.max_steps > 0 && sim_.steps() >= cfg_.run.max_steps)) {
+    const auto finished = [&] {
+      return !(sim_.time() < t_end_) || (cfg_.run.max_steps > 0 && sim_.steps() >= cfg_.run.max_steps);
+    };
+    while (!finished()) {
       double target = t_end_;
       double t_snap = 1e300, t_ckpt = 1e300;
       if (phased) {
@@ -115,11 +120,12 @@ class Runner {
         code = 128 + sig;
         break;
       }
-      if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s) {
+      if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s && !finished()) {
         checkpoint();
-        std::printf("granhydro: wall-time limit of %.0f s reached: checkpoint %s at step %ld; continue with\n"
-                    "  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(),
-                    ckpt_path_.c_str());
+        std::fprintf(stderr, "granhydro: wall-time limit of %.0f s reached: checkpoint written to %s at step %ld; "
+                     "continue with\n  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(),
+                     sim_.steps(), ckpt_path_.c_str());
+        code = kExitStoppedEarly;
         break;
       }
     }
@@ -127,7 +133,7 @@ class Runner {
       checkpoint();
       if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) history_->write(sim_);
     }
-    summary(seconds_since(t0), sim_.steps() - step_start);
+    summary(seconds_since(t0), sim_.steps() - step_start, code == 0);
     return code;
   }
 
@@ -162,11 +168,12 @@ class Runner {
     std::fflush(stdout);
   }
 
-  void summary(double wall, long steps) {
+  // `finished`: the run reached its end; otherwise it stopped early (signal, wall-time limit).
+  void summary(double wall, long steps, bool finished) {
     const Counters& c = sim_.counters();
     const double updates = double(steps) * sim_.grid().cells();
-    std::printf("granhydro: done at t = %.6g (cycle %.4g), step %ld: %ld steps in %s, %.3g cell-updates/s\n",
-                sim_.time(), period_ > 0 ? sim_.time() / period_ : 0.0, sim_.steps(), steps, hms(wall).c_str(),
+    std::printf("granhydro: %s at t = %.6g (cycle %.4g), step %ld: %ld steps in %s, %.3g cell-updates/s\n",
+                finished ? "done" : "stopped early", sim_.time(), period_ > 0 ? sim_.time() / period_ : 0.0, sim_.steps(), steps, hms(wall).c_str(),
                 wall > 0 ? updates / wall : 0.0);
     std::printf("  floors: nu %.0f cell-steps (mass added %.4g = %.3g%% of the layer), T %.0f; nu_cap hits %.0f\n",
                 c.nu_floor_cells, c.mass_added, 100 * c.mass_added / std::fmax(sim_.totals().mass, 1e-300),
@@ -259,14 +266,38 @@ int fail(int code, const std::string& msg) {
   return code;
 }
 
-// Checks a run's end condition and output folder before anything is written.
-void check_runnable(const SimConfig& c) {
+// Checks a run's end condition and that its grid fits in memory, before anything is written.
+void check_runnable(const SimConfig& c, bool restart = false) {
   const Plate p = Plate::from(c.drive);
   if (c.run.t_end <= 0 && !(p.driven() && c.run.cycles > 0) && c.run.max_steps <= 0)
     throw ConfigError("nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end > 0 "
                       "or run.max_steps > 0");
   if (c.run.t_end <= 0 && !p.driven() && c.run.max_steps > 0)
     throw ConfigError("run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
+  check_memory(c, restart);
+}
+
+// A restart continues the checkpoint's physics, grid and numerics bit for bit: only the keys of
+// [run] (when to stop) and [output] may change. Malformed overrides are left to the parser.
+void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos) continue;
+    std::string name = o.substr(0, eq);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    const std::string section = name.substr(0, name.find('.'));
+    if (name.find('.') == std::string::npos || section == "run" || section == "output") continue;
+    throw ConfigError("--set " + o + ": " + name + " cannot change on a restart: a restart continues " + checkpoint +
+                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
+                      "change); start a new run from its config.toml to change " + name);
+  }
+}
+
+// The folder a checkpoint lies in ("." for a bare file name).
+fs::path folder_of(const std::string& file) {
+  const fs::path p = fs::path(file).parent_path();
+  return p.empty() ? fs::path(".") : p;
 }
 
 }  // namespace
@@ -280,6 +311,10 @@ int check_program(const std::string& config_path, const std::vector<std::string>
     std::printf("# grid %d x %d x %d = %ld cells, spacing %.4g x %.4g x %.4g\n", c.grid.nx, c.grid.ny, c.grid.nz,
                 long(c.grid.nx) * c.grid.ny * c.grid.nz, c.grid.Lx / c.grid.nx, c.grid.Ly / c.grid.ny,
                 c.grid.Lz / c.grid.nz);
+    const AvailableMemory avail = available_memory();
+    std::printf("# memory: about %s needed, %s available (%s)\n", memory_text(estimate_memory(c).total).c_str(),
+                avail.bytes < 0 ? "unknown" : memory_text(avail.bytes).c_str(),
+                avail.bytes < 0 ? "not measured" : avail.source.c_str());
     if (p.driven())
       std::printf("# plate: f = %.6g, A = %.6g, period = %.6g, v_max = %.6g\n", p.f, p.A, p.period(),
                   p.A * 2 * kPi * p.f);
@@ -300,6 +335,7 @@ int run_program(const RunOptions& opt) {
       } catch (const IoError& e) {
         return fail(2, e.what());
       }
+      check_restart_overrides(opt.overrides, opt.restart_path);
       cfg = parse_config_text(restart->config, opt.restart_path + " (its config)", opt.overrides);
       const Grid g = Grid::make(cfg.grid.nx, cfg.grid.ny, cfg.grid.nz, cfg.grid.Lx, cfg.grid.Ly, cfg.grid.Lz);
       if (g.nx != restart->grid.nx || g.ny != restart->grid.ny || g.nz != restart->grid.nz)
@@ -307,19 +343,26 @@ int run_program(const RunOptions& opt) {
     } else {
       cfg = parse_config_file(opt.config_path, opt.overrides);
     }
-    check_runnable(cfg);
+    check_runnable(cfg, restart != nullptr);
   } catch (const ConfigError& e) {
     return fail(2, e.what());
   }
 
   const std::string& dir = cfg.output.dir;
   std::error_code ec;
-  if (!restart && fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) return fail(2, "output.dir = \"" + dir + "\" exists and is not a folder");
+  // A restart continues in its checkpoint's own folder; any other non-empty folder is another run's.
+  const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
+  if (!own_folder && fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      return fail(1, "cannot create output folder " + dir + ": output.dir = \"" + dir + "\" exists and is not a folder");
     bool empty = fs::is_empty(dir, ec);
     if (!empty && !opt.overwrite)
-      return fail(2, "output folder " + dir + " exists and is not empty: pass --overwrite to replace its run, "
-                     "or set output.dir (e.g. --set output.dir=\"" + dir + "-2\")");
+      return fail(2, "output folder " + dir + " exists and is not empty" +
+                         (restart ? " and is not the checkpoint's folder (" + folder_of(opt.restart_path).string() +
+                                        ")"
+                                  : std::string()) +
+                         ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" +
+                         dir + "-2\")");
     if (!empty)
       for (const auto& e : fs::directory_iterator(dir, ec))
         if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
@@ -354,6 +397,9 @@ int run_program(const RunOptions& opt) {
     code = fail(3, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
   } catch (const IoError& e) {
     code = fail(1, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  } catch (const std::bad_alloc& e) {  // Kokkos's allocation failures are bad_allocs too
+    code = fail(1, std::string("out of memory: ") + e.what() +
+                       (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
   }
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);

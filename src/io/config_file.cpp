@@ -166,7 +166,8 @@ const std::vector<KeyDef>& key_table() {
       {"granular", "nu_max", gt(0), lt(1), "-", "random close packing: the volume fraction where g0 diverges",
        GH_FIELD(granular.nu_max)},
       {"granular", "nu_cap", gt(0), lt_key("granular.nu_max"), "-",
-       "g0 is evaluated at min(nu, nu_cap), which keeps it finite past nu_max", GH_FIELD(granular.nu_cap)},
+       "g0 is exact up to nu_cap and continued linearly past it (C1), which keeps it finite past nu_max",
+       GH_FIELD(granular.nu_cap)},
       {"granular", "sigma", gt(0), any(), "length", "grain diameter (1: lengths are in grain diameters)",
        GH_FIELD(granular.sigma)},
       {"granular", "ell_max", ge(0), any(), "sigma",
@@ -382,7 +383,12 @@ std::string format_value(const KeyDef& d, const SimConfig& c) {
 // Allowed values, in words (shared by messages and docs)
 // ============================================================================================
 
-std::string bound_text(const Bound& b) { return b.other ? b.other : plain_double(b.value); }
+// An end at the largest double reads "inf" (no 309-digit numbers in messages).
+std::string bound_text(const Bound& b) {
+  if (b.other) return b.other;
+  if (std::fabs(b.value) >= std::numeric_limits<double>::max()) return b.value < 0 ? "-inf" : "inf";
+  return plain_double(b.value);
+}
 
 // "(0, 1]", "> 0", "<= 1", or "" when unbounded.
 std::string range_text(const KeyDef& d) {
@@ -996,6 +1002,65 @@ void Parser::read_assignment(std::string_view line, const SectionDef* section, c
   record(*d, where, raw);
 }
 
+// A line as readable ASCII for a message: printable characters as they are, every other byte as
+// \xNN; at most `limit` bytes of the line.
+std::string escaped(std::string_view line, std::size_t limit = 60) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (std::size_t p = 0; p < line.size() && p < limit; ++p) {
+    const auto u = static_cast<unsigned char>(line[p]);
+    if (u >= 0x20 && u < 0x7f) {
+      out += line[p];
+    } else {
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return line.size() > limit ? out + "..." : out;
+}
+
+// The length of the valid UTF-8 sequence at s[p], or 0 when it is not one (overlong forms and
+// surrogates included).
+std::size_t utf8_length(std::string_view s, std::size_t p) {
+  const auto b = [&](std::size_t i) { return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u; };
+  const unsigned c = b(p);
+  const auto cont = [&](std::size_t i) { return (b(i) & 0xC0u) == 0x80u; };
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF) return cont(p + 1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    const unsigned lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+    return b(p + 1) >= lo && b(p + 1) <= hi && cont(p + 2) ? 3 : 0;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    const unsigned lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+    return b(p + 1) >= lo && b(p + 1) <= hi && cont(p + 2) && cont(p + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+// TOML files are UTF-8 text without control characters other than tab (comments included). A NUL
+// byte or binary garbage gets the line, the column, the byte found and the line as it reads.
+void check_text(std::string_view line, const std::string& where) {
+  for (std::size_t p = 0; p < line.size();) {
+    const auto u = static_cast<unsigned char>(line[p]);
+    char what[96];
+    if ((u < 0x20 && u != '\t') || u == 0x7f) {
+      std::snprintf(what, sizeof what, "%s (byte 0x%02X) at column %zu", u == 0 ? "NUL character" : "control character",
+                    u, p + 1);
+    } else {
+      const std::size_t n = utf8_length(line, p);
+      if (n > 0) {
+        p += n;
+        continue;
+      }
+      std::snprintf(what, sizeof what, "byte 0x%02X at column %zu is not valid UTF-8", u, p + 1);
+    }
+    fail(where, std::string(what) + ": a config file must be UTF-8 text (is this a binary file?); the line reads '" +
+                    escaped(line) + "'");
+  }
+}
+
 void Parser::read_text(const std::string& text, const std::string& name) {
   const SectionDef* section = nullptr;
   std::size_t start = 0;
@@ -1008,9 +1073,10 @@ void Parser::read_text(const std::string& text, const std::string& name) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);                // CRLF files
     if (lineno == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
+    const std::string where = name + ":" + std::to_string(lineno);
+    check_text(line, where);
     line = trim_left(line);
     if (line.empty() || line[0] == '#') continue;
-    const std::string where = name + ":" + std::to_string(lineno);
     if (line[0] == '[') {
       section = read_header(line, where, lineno);
     } else {

@@ -3,13 +3,20 @@
 
 #include <cmath>
 
+#include "granhydro/driver/sim_config.hpp"
 #include "granhydro/physics/granular.hpp"
 
 using granhydro::Granular;
 using granhydro::kPi;
 
 namespace {
-Granular bd11() { return Granular{}; }  // e = 0.7, nu_max = 0.65
+// BD11's model (the run's defaults: e = 0.7, nu_max = 0.65), with the Knudsen limiter off, so that
+// the closed forms of the bare transport coefficients apply.
+Granular bd11() {
+  Granular g = granhydro::SimConfig{}.granular;
+  g.ell_max = 0.0;
+  return g;
+}
 double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "granhydro/compat.hpp"
+#include "granhydro/driver/sim_config.hpp"
 #include "granhydro/physics/granular.hpp"
 
 using granhydro::Granular;
@@ -32,8 +33,7 @@ void evaluate_on_device(const Granular g, Out out) {
 }  // namespace
 
 TEST(GranularDevice, KernelValuesMatchHost) {
-  Granular g;
-  g.ell_max = 10.0;
+  const Granular g = granhydro::SimConfig{}.granular;  // the run's model, Knudsen limiter on
   Out out("out", N);
   evaluate_on_device(g, out);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);

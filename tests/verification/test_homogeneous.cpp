@@ -38,7 +38,7 @@ double haff_error(Integrator integ, double dt, double t_end, double* max_rel = n
 }  // namespace
 
 TEST(Haff, Rk2WithinHalfPercentToFiveT0) {
-  const Granular g;
+  const Granular g = SimConfig{}.granular;
   const double t0 = 1.0 / (4.0 / std::sqrt(kPi) * (1 - g.e * g.e) * g.G(kNu));
   double worst = 0.0;
   haff_error(Integrator::rk2, 0.05 * t0, 5 * t0, &worst);
@@ -46,7 +46,7 @@ TEST(Haff, Rk2WithinHalfPercentToFiveT0) {
 }
 
 TEST(Haff, ObservedTimeOrder) {
-  const Granular g;
+  const Granular g = SimConfig{}.granular;
   const double t0 = 1.0 / (4.0 / std::sqrt(kPi) * (1 - g.e * g.e) * g.G(kNu));
   const double e1 = haff_error(Integrator::euler, 0.1 * t0, 2 * t0), e2 = haff_error(Integrator::euler, 0.05 * t0, 2 * t0);
   const double r1 = haff_error(Integrator::rk2, 0.1 * t0, 2 * t0), r2 = haff_error(Integrator::rk2, 0.05 * t0, 2 * t0);
@@ -95,13 +95,13 @@ double measured_sound_speed(double nu, int nx) {
 }  // namespace
 
 TEST(SoundSpeed, StandingWaveAtNu005) {
-  const Granular g;
+  const Granular g = SimConfig{}.granular;
   const double c = measured_sound_speed(0.05, 64), exact = g.sound_speed(g.number_density(0.05), 1.0);
   EXPECT_LT(std::fabs(c - exact) / exact, 0.01) << "measured " << c << " expected " << exact;
 }
 
 TEST(SoundSpeed, StandingWaveAtNu03) {
-  const Granular g;
+  const Granular g = SimConfig{}.granular;
   const double c = measured_sound_speed(0.3, 64), exact = g.sound_speed(g.number_density(0.3), 1.0);
   EXPECT_LT(std::fabs(c - exact) / exact, 0.01) << "measured " << c << " expected " << exact;
 }

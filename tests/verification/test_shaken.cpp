@@ -56,7 +56,7 @@ TEST(Shaken, ImpactIsSupersonicJustAboveTheCompressedLayer) {
     if (ma <= best) continue;
     best = ma;
     const auto n = sim.primitive(PN), u = sim.primitive(PVZ), c = sim.primitive(PC);
-    const Granular g;
+    const Granular g = SimConfig{}.granular;
     int k_dense = 0;  // top of the part of the layer at nu > 0.3, counted from the plate
     while (k_dense + 1 < int(n.size()) && g.volume_fraction(n[k_dense + 1]) > 0.3) ++k_dense;
     int k_ma = 0;  // the densest supersonic cell (ignores the dilute gas far above)

@@ -14,8 +14,13 @@ struct RunOptions {
   bool quiet = false;                  // no progress lines (tests)
 };
 
-// Exit codes: 0 done; 1 I/O error; 2 bad config, checkpoint or command line (nothing written);
-// 3 the solver stopped (NaN, dt floor); 128 + signal after a checkpoint on SIGINT/SIGTERM.
+// Exit codes (README, docs/output.md): 0 done (the run reached its end); 1 I/O or system error (an
+// output folder that cannot be created or written, a full disk, out of memory); 2 refused before
+// anything was written (bad config, checkpoint or command line, an output folder that needs
+// --overwrite, physics overrides on a restart, a grid that does not fit in memory); 3 the solver
+// stopped (NaN, dt floor); 4 stopped early at output.wall_limit_s, checkpoint written: restart to
+// continue; 128 + signal after a checkpoint on SIGINT/SIGTERM (restart to continue).
+constexpr int kExitStoppedEarly = 4;
 int run_program(const RunOptions& options);
 
 // `granhydro check`: validate and print the resolved configuration. Returns 0 or 2.

@@ -81,7 +81,9 @@ struct OutputConfig {
 
 struct SimConfig {
   GridConfig grid;
-  Granular granular{0.7, 0.65, 0.645, 1.0, 10.0};  // e, nu_max, nu_cap, sigma, ell_max
+  // The defaults of the constitutive model (physics/granular.hpp has none of its own): e, nu_max,
+  // nu_cap, sigma, and the Knudsen limiter ell_max = 10 sigma. `eos-table` tabulates these too.
+  Granular granular{/*e=*/0.7, /*nu_max=*/0.65, /*nu_cap=*/0.645, /*sigma=*/1.0, /*ell_max=*/10.0};
   DriveConfig drive;
   WallConfig walls;
   FloorConfig floors;

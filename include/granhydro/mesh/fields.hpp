@@ -25,6 +25,14 @@ struct Fields {
   Array4 W;     // primitives of U, ghosts filled by the boundary conditions
   Array4 F[3];  // face fluxes in x, y, z (only active directions are allocated)
 
+  // Bytes the constructor allocates: every View below, ghosts included. The memory check before a
+  // run (driver/memory.hpp) uses it, so a View added here must be counted here. In double: exact
+  // to 2^53 bytes and never overflows, whatever the extents.
+  static double bytes(const Grid& g) {
+    const double cells = double(g.NX()) * double(g.NY()) * double(g.NZ());
+    return double(sizeof(double)) * cells * double(2 * kNCons + kNPrim + kNCons * g.active_dims());
+  }
+
   explicit Fields(const Grid& g) : grid(g) {
     const int NX = g.NX(), NY = g.NY(), NZ = g.NZ();
     U = Array4("U", int(kNCons), NZ, NY, NX);

@@ -13,12 +13,15 @@ struct Transport {
   double kappa;   // thermal conductivity
 };
 
+// The model's parameters. They have no defaults here: the run's defaults are SimConfig's
+// (driver/sim_config.hpp), the one place each is set, so a Granular is always a config's
+// (`SimConfig{}.granular` for the defaults) or has every member set.
 struct Granular {
-  double e = 0.7;         // normal restitution coefficient, 0 < e <= 1
-  double nu_max = 0.65;   // random close packing in g0
-  double nu_cap = 0.645;  // past nu_cap, g0 continues linearly: finite past nu_max
-  double sigma = 1.0;     // grain diameter
-  double ell_max = 0.0;   // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
+  double e;        // normal restitution coefficient, 0 < e <= 1
+  double nu_max;   // random close packing in g0
+  double nu_cap;   // past nu_cap, g0 continues linearly: finite past nu_max
+  double sigma;    // grain diameter
+  double ell_max;  // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
 
   // nu = (pi/6) n sigma^3 and its inverse.
   KOKKOS_INLINE_FUNCTION double volume_fraction(double n) const {

@@ -1,0 +1,35 @@
+#pragma once
+// The memory a run needs, estimated before anything is allocated or written, and what the machine
+// can give: a grid that cannot fit is refused (exit code 2) instead of dying in an allocation.
+#include <string>
+
+#include "granhydro/driver/sim_config.hpp"
+
+namespace granhydro {
+
+struct MemoryEstimate {
+  double fields = 0;  // bytes of the solver's arrays (Fields: U, U0, W, face fluxes; ghosts included)
+  double host = 0;    // peak bytes of host buffers (initial state, checkpoint and snapshot images)
+  double total = 0;   // what must fit in host memory: host, plus fields on host backends (OpenMP, Serial)
+};
+
+MemoryEstimate estimate_memory(const SimConfig& c, bool restart = false);
+
+struct AvailableMemory {
+  double bytes = -1;   // < 0: unknown (nothing is refused then)
+  std::string source;  // where the number came from, for messages
+};
+
+// Memory this process can still allocate: the smallest of /proc/meminfo's MemAvailable (else
+// sysconf's available pages), the cgroup's memory.max - memory.current, and RLIMIT_AS minus the
+// address space in use. The environment variable GRANHYDRO_MEMORY_AVAILABLE (bytes) replaces it.
+AvailableMemory available_memory();
+
+// "1.5 GiB"
+std::string memory_text(double bytes);
+
+// Throws ConfigError when the grid overflows the kernels' index types or the estimate exceeds the
+// available memory; the message gives both numbers. `restart`: the checkpoint's state is held too.
+void check_memory(const SimConfig& c, bool restart = false);
+
+}  // namespace granhydro

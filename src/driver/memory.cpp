@@ -1,0 +1,135 @@
+// The memory check before a run (include/granhydro/driver/memory.hpp).
+#include "granhydro/driver/memory.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "granhydro/io/config_file.hpp"
+#include "granhydro/mesh/fields.hpp"
+#include "granhydro/mesh/loops.hpp"
+
+namespace granhydro {
+namespace {
+
+// The first number after `key` in a /proc-style file ("MemAvailable:   123 kB"), times `unit`.
+double proc_value(const char* path, const std::string& key, double unit) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) {
+      std::istringstream s(line.substr(key.size()));
+      double v = -1;
+      if (s >> v) return v * unit;
+    }
+  return -1;
+}
+
+// A file holding one number (cgroup v2 memory.max / memory.current); -1 for "max" or absent.
+double file_number(const char* path) {
+  std::ifstream in(path);
+  double v = -1;
+  if (in >> v) return v;
+  return -1;
+}
+
+void take_smaller(AvailableMemory& a, double bytes, const char* source) {
+  if (bytes < 0) return;
+  if (a.bytes < 0 || bytes < a.bytes) {
+    a.bytes = bytes;
+    a.source = source;
+  }
+}
+
+}  // namespace
+
+MemoryEstimate estimate_memory(const SimConfig& c, bool restart) {
+  const Grid g = Grid::make(c.grid.nx, c.grid.ny, c.grid.nz, c.grid.Lx, c.grid.Ly, c.grid.Lz);
+  const double w = sizeof(double);
+  const double cells = double(g.nx) * double(g.ny) * double(g.nz);
+  const double ghosted = double(g.NX()) * double(g.NY()) * double(g.NZ());
+  MemoryEstimate m;
+  m.fields = Fields::bytes(g);
+  // Host buffers, in values: the initial state (kNCons ghosted arrays); a checkpoint (the conserved
+  // copy, then HDF5's in-memory image and its copy: 3 x kNCons); a snapshot (9 fields, then 2 x the
+  // image). Device backends also mirror U (checkpoint) and W (snapshot) to the host.
+  const bool snapshots = c.output.snapshot_phase > 0 || c.output.snapshot_steps > 0;
+  double init = kNCons * ghosted, ckpt = 3.0 * kNCons * cells, snap = snapshots ? 27.0 * cells : 0.0;
+  if (!kHostLoops) {
+    ckpt += kNCons * ghosted;
+    if (snapshots) snap += kNPrim * ghosted;
+  }
+  const double peak = std::fmax(init, std::fmax(ckpt, snap));
+  const double held = restart ? kNCons * cells : 0.0;  // the checkpoint read at start, kept for the run
+  m.host = w * (peak + held);
+  m.total = m.host + (kHostLoops ? m.fields : 0.0);
+  return m;
+}
+
+AvailableMemory available_memory() {
+  AvailableMemory a;
+  if (const char* env = std::getenv("GRANHYDRO_MEMORY_AVAILABLE")) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == '\0' && v >= 0) {
+      a.bytes = v;
+      a.source = "GRANHYDRO_MEMORY_AVAILABLE";
+      return a;
+    }
+  }
+  double avail = proc_value("/proc/meminfo", "MemAvailable:", 1024.0);
+  if (avail >= 0) {
+    take_smaller(a, avail, "MemAvailable in /proc/meminfo");
+  } else {
+    const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) take_smaller(a, double(pages) * double(page), "sysconf(_SC_AVPHYS_PAGES)");
+  }
+  const double cg_max = file_number("/sys/fs/cgroup/memory.max"), cg_cur = file_number("/sys/fs/cgroup/memory.current");
+  if (cg_max >= 0 && cg_cur >= 0) take_smaller(a, std::fmax(cg_max - cg_cur, 0.0), "the cgroup's memory.max");
+  struct rlimit rl {};
+  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {
+    const double used = proc_value("/proc/self/status", "VmSize:", 1024.0);
+    take_smaller(a, std::fmax(double(rl.rlim_cur) - std::fmax(used, 0.0), 0.0), "RLIMIT_AS (ulimit -v)");
+  }
+  return a;
+}
+
+std::string memory_text(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 6) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  char b[48];
+  std::snprintf(b, sizeof b, u == 0 ? "%.0f %s" : "%.3g %s", bytes, units[u]);
+  return b;
+}
+
+void check_memory(const SimConfig& c, bool restart) {
+  const GridConfig& gc = c.grid;
+  const Grid g = Grid::make(gc.nx, gc.ny, gc.nz, gc.Lx, gc.Ly, gc.Lz);
+  char shape[96];
+  std::snprintf(shape, sizeof shape, "grid %d x %d x %d (%.4g cells)", gc.nx, gc.ny, gc.nz,
+                double(gc.nx) * double(gc.ny) * double(gc.nz));
+  // The host kernels walk (k, j) rows with an int index, the flat device loops a long one.
+  const long long rows = (long long)g.NY() * (long long)g.NZ();
+  if (rows > INT_MAX)
+    throw ConfigError(std::string(shape) + " has " + std::to_string(rows) +
+                      " rows of cells (ny x nz with ghosts), more than the kernels' index allows (2^31 - 1)");
+  const MemoryEstimate m = estimate_memory(c, restart);
+  const AvailableMemory a = available_memory();
+  if (a.bytes < 0 || m.total <= a.bytes) return;
+  throw ConfigError(std::string(shape) + " needs about " + memory_text(m.total) + " of memory (solver arrays " +
+                    memory_text(m.fields) + ", output buffers " + memory_text(m.host) + "), but only " +
+                    memory_text(a.bytes) + " is available (" + a.source +
+                    "); use fewer cells (grid.nx, grid.ny, grid.nz)");
+}
+
+}  // namespace granhydro
