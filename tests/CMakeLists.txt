@@ -63,6 +63,7 @@ endif()
 # The program as users run it: restarts, output folders, bad configs on the command line, kills.
 granhydro_add_tests(regression_tests regression 300
   regression/test_restart.cpp
+  regression/test_eos_table.cpp
 )
 add_test(NAME cli.bad_configs_exit_2_and_write_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_bad_configs.sh $<TARGET_FILE:granhydro>
@@ -71,6 +72,18 @@ add_test(NAME cli.sigkill_during_checkpoints_then_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/kill_restart.sh $<TARGET_FILE:granhydro>)
 add_test(NAME cli.signals_and_wall_limit_checkpoint_and_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/signal_and_wall_limit.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.huge_grid_refused_before_writing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_huge_grid.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.restart_into_another_runs_folder_needs_overwrite
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_restart_other_folder.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.restart_refuses_physics_overrides
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_restart_overrides.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.eos_table_stdout_no_clobber_readable_bounds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_eos_table.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.exit_codes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_exit_codes.sh $<TARGET_FILE:granhydro>)
 set_tests_properties(cli.bad_configs_exit_2_and_write_nothing cli.sigkill_during_checkpoints_then_restart
-                     cli.signals_and_wall_limit_checkpoint_and_restart
+                     cli.signals_and_wall_limit_checkpoint_and_restart cli.huge_grid_refused_before_writing
+                     cli.restart_into_another_runs_folder_needs_overwrite cli.restart_refuses_physics_overrides
+                     cli.eos_table_stdout_no_clobber_readable_bounds cli.exit_codes
                      PROPERTIES LABELS regression TIMEOUT 300)

@@ -118,18 +118,18 @@ void check_memory(const SimConfig& c, bool restart) {
   char shape[96];
   std::snprintf(shape, sizeof shape, "grid %d x %d x %d (%.4g cells)", gc.nx, gc.ny, gc.nz,
                 double(gc.nx) * double(gc.ny) * double(gc.nz));
-  // The host kernels walk (k, j) rows with an int index, the flat device loops a long one.
+  const MemoryEstimate m = estimate_memory(c, restart);
+  const AvailableMemory a = available_memory();
+  if (a.bytes >= 0 && m.total > a.bytes)
+    throw ConfigError(std::string(shape) + " needs about " + memory_text(m.total) + " of memory (solver arrays " +
+                      memory_text(m.fields) + ", output buffers " + memory_text(m.host) + "), but only " +
+                      memory_text(a.bytes) + " is available (" + a.source +
+                      "); use fewer cells (grid.nx, grid.ny, grid.nz)");
+  // The host kernels walk (k, j) rows with an int index (the flat device loops use a long one).
   const long long rows = (long long)g.NY() * (long long)g.NZ();
   if (rows > INT_MAX)
     throw ConfigError(std::string(shape) + " has " + std::to_string(rows) +
-                      " rows of cells (ny x nz with ghosts), more than the kernels' index allows (2^31 - 1)");
-  const MemoryEstimate m = estimate_memory(c, restart);
-  const AvailableMemory a = available_memory();
-  if (a.bytes < 0 || m.total <= a.bytes) return;
-  throw ConfigError(std::string(shape) + " needs about " + memory_text(m.total) + " of memory (solver arrays " +
-                    memory_text(m.fields) + ", output buffers " + memory_text(m.host) + "), but only " +
-                    memory_text(a.bytes) + " is available (" + a.source +
-                    "); use fewer cells (grid.nx, grid.ny, grid.nz)");
+                      " rows of cells (ny x nz with ghosts), more than the kernels' int index allows (2^31 - 1)");
 }
 
 }  // namespace granhydro

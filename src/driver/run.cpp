@@ -122,7 +122,7 @@ class Runner {
       }
       if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s && !finished()) {
         checkpoint();
-        std::fprintf(stderr, "granhydro: wall-time limit of %.0f s reached: checkpoint written to %s at step %ld; "
+        std::fprintf(stderr, "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
                      "continue with\n  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(),
                      sim_.steps(), ckpt_path_.c_str());
         code = kExitStoppedEarly;
@@ -397,9 +397,11 @@ int run_program(const RunOptions& opt) {
     code = fail(3, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
   } catch (const IoError& e) {
     code = fail(1, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
-  } catch (const std::bad_alloc& e) {  // Kokkos's allocation failures are bad_allocs too
-    code = fail(1, std::string("out of memory: ") + e.what() +
-                       (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  } catch (const std::exception& e) {  // out of memory: std::bad_alloc, or Kokkos's runtime_error
+    std::string what = e.what();
+    what.erase(what.find_last_not_of(" \n") + 1);
+    if (dynamic_cast<const std::bad_alloc*>(&e)) what = "out of memory: " + what;
+    code = fail(1, what + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
   }
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
