@@ -22,6 +22,7 @@ endfunction()
 granhydro_add_tests(unit_tests unit 120
   unit/test_granular.cpp
   unit/test_granular_device.cpp
+  unit/test_memory.cpp
 )
 
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).

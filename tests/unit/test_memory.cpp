@@ -1,0 +1,86 @@
+// The memory estimate before a run (driver/memory.hpp): it counts exactly the bytes Fields
+// allocates, and check_memory refuses a grid above the available memory with both numbers.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdlib>
+#include <string>
+
+#include "granhydro/driver/memory.hpp"
+#include "granhydro/io/config_file.hpp"
+#include "granhydro/mesh/fields.hpp"
+
+using namespace granhydro;
+
+namespace {
+
+// Restores GRANHYDRO_MEMORY_AVAILABLE when it goes out of scope.
+struct AvailableOverride {
+  explicit AvailableOverride(const char* bytes) {
+    const char* old = std::getenv("GRANHYDRO_MEMORY_AVAILABLE");
+    had_ = old != nullptr;
+    if (had_) old_ = old;
+    setenv("GRANHYDRO_MEMORY_AVAILABLE", bytes, 1);
+  }
+  ~AvailableOverride() {
+    if (had_) setenv("GRANHYDRO_MEMORY_AVAILABLE", old_.c_str(), 1);
+    else unsetenv("GRANHYDRO_MEMORY_AVAILABLE");
+  }
+  bool had_ = false;
+  std::string old_;
+};
+
+SimConfig grid_config(int nx, int ny, int nz) {
+  SimConfig c;
+  c.grid.nx = nx;
+  c.grid.ny = ny;
+  c.grid.nz = nz;
+  c.grid.Lx = nx;
+  c.grid.Ly = ny;
+  c.grid.Lz = nz;
+  return c;
+}
+
+}  // namespace
+
+TEST(Memory, FieldsBytesIsWhatFieldsAllocates) {
+  for (const auto& n : {std::array<int, 3>{1, 1, 64}, std::array<int, 3>{32, 1, 16}, std::array<int, 3>{8, 6, 10}}) {
+    const Grid g = Grid::make(n[0], n[1], n[2], n[0], n[1], n[2]);
+    const Fields f(g);
+    double bytes = double(f.U.span() + f.U0.span() + f.W.span()) * sizeof(double);
+    for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
+    EXPECT_EQ(Fields::bytes(g), bytes) << n[0] << " x " << n[1] << " x " << n[2];
+    EXPECT_LE(Fields::bytes(g), estimate_memory(grid_config(n[0], n[1], n[2])).total);
+  }
+}
+
+TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
+  const AvailableOverride avail("1e12");
+  std::string msg;
+  try {
+    check_memory(grid_config(100000, 100000, 100000));
+  } catch (const ConfigError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 362 PiB of memory"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;
+  EXPECT_NO_THROW(check_memory(grid_config(64, 1, 64)));
+}
+
+TEST(Memory, AGridJustAboveTheAvailableMemoryIsRefused) {
+  const SimConfig c = grid_config(100, 1, 100);
+  const double need = estimate_memory(c).total;
+  {
+    const AvailableOverride avail(std::to_string(need * 1.01).c_str());
+    EXPECT_NO_THROW(check_memory(c));
+  }
+  const AvailableOverride avail(std::to_string(need * 0.99).c_str());
+  EXPECT_THROW(check_memory(c), ConfigError);
+}
+
+TEST(Memory, AvailableMemoryIsMeasured) {
+  const AvailableMemory a = available_memory();
+  EXPECT_GT(a.bytes, 0.0) << a.source;  // Linux: MemAvailable
+  EXPECT_FALSE(a.source.empty());
+}
