@@ -60,13 +60,14 @@ MemoryEstimate estimate_memory(const SimConfig& c, bool restart) {
   // copy, then HDF5's in-memory image and its copy: 3 x kNCons); a snapshot (9 fields, then 2 x the
   // image). Device backends also mirror U (checkpoint) and W (snapshot) to the host.
   const bool snapshots = c.output.snapshot_phase > 0 || c.output.snapshot_steps > 0;
-  double init = kNCons * ghosted, ckpt = 3.0 * kNCons * cells, snap = snapshots ? 27.0 * cells : 0.0;
+  const double ncons = int(kNCons), nprim = int(kNPrim);
+  double init = ncons * ghosted, ckpt = 3.0 * ncons * cells, snap = snapshots ? 27.0 * cells : 0.0;
   if (!kHostLoops) {
-    ckpt += kNCons * ghosted;
-    if (snapshots) snap += kNPrim * ghosted;
+    ckpt += ncons * ghosted;
+    if (snapshots) snap += nprim * ghosted;
   }
   const double peak = std::fmax(init, std::fmax(ckpt, snap));
-  const double held = restart ? kNCons * cells : 0.0;  // the checkpoint read at start, kept for the run
+  const double held = restart ? ncons * cells : 0.0;  // the checkpoint read at start, kept for the run
   m.host = w * (peak + held);
   m.total = m.host + (kHostLoops ? m.fields : 0.0);
   return m;
