@@ -29,11 +29,15 @@ OMP_PROC_BIND= "$exe" eos-table --csv - --rows 5 > ../out 2> ../err; rc=$?
 check "[ $rc -eq 0 ] && head -1 ../out | grep -q '^nu,' && [ \$(wc -l < ../out) -eq 6 ] && [ \$(grep -vc '^[0-9nu]' ../out) -eq 0 ]" \
   "--csv -: exit code $rc, stdout: $(cat ../out)"
 
-# a run's stdout holds no Kokkos warning either (Kokkos prints it on std::cout at initialize)
+# a run's stdout holds no Kokkos warning either (Kokkos prints it on std::cout at initialize); with
+# the OpenMP backend the warning is provoked, and must be on stderr
 small_config ../run 3 > ../run.toml
 env -u OMP_PROC_BIND -u OMP_PLACES "$exe" run ../run.toml --quiet > ../out 2> ../err; rc=$?
-check "[ $rc -eq 0 ] && ! grep -q 'OMP_PROC_BIND\|Kokkos::' ../out && grep -q 'OMP_PROC_BIND' ../err" \
-  "Kokkos's warning: exit code $rc; stdout: $(grep 'OMP_PROC_BIND\|Kokkos::' ../out); stderr: $(cat ../err)"
+check "[ $rc -eq 0 ] && ! grep -q 'OMP_PROC_BIND\|Kokkos::' ../out" \
+  "Kokkos's warning on stdout: exit code $rc; stdout: $(grep 'OMP_PROC_BIND\|Kokkos::' ../out)"
+if "$exe" --version | grep -q OpenMP; then
+  check "grep -q 'OMP_PROC_BIND' ../err" "Kokkos's OMP_PROC_BIND warning not provoked: $(cat ../err)"
+fi
 
 # readable bounds
 for bad in "--T -1:--T -1 is out of range: must be a finite number > 0" \

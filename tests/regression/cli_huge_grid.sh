@@ -26,13 +26,18 @@ GRANHYDRO_MEMORY_AVAILABLE=1000000000 "$exe" run big.toml > out 2> err; rc=$?
 check "[ $rc -eq 2 ] && grep -q 'needs about 8.* GiB of memory' err && grep -q 'only 954 MiB is available (GRANHYDRO_MEMORY_AVAILABLE)' err" \
   "1 GB available: exit code $rc: $(cat err)"
 check "[ ! -e big ]" "1 GB available: wrote the output folder"
-(ulimit -v 2000000; "$exe" run big.toml > out 2> err); rc=$?
-check "[ $rc -eq 2 ] && grep -q 'RLIMIT_AS' err" "ulimit -v 2000000: exit code $rc: $(cat err)"
-check "[ ! -e big ]" "ulimit -v: wrote the output folder"
-# the check trusted blindly: the allocation itself fails, and is reported cleanly (exit 1)
-(ulimit -v 2000000; GRANHYDRO_MEMORY_AVAILABLE=1e30 "$exe" run big.toml > out 2> err); rc=$?
-check "[ $rc -eq 1 ] && grep -q '^granhydro: error: .*allocat' err" "failed allocation: exit code $rc, expected 1: $(cat err)"
-check "! grep -q 'terminate called' err" "failed allocation: std::terminate: $(cat err)"
+# (AddressSanitizer cannot start under an address-space limit: the debug preset skips these)
+if ldd "$exe" 2>/dev/null | grep -q libasan; then
+  echo "skipped under AddressSanitizer: the ulimit -v checks"
+else
+  (ulimit -v 2000000; "$exe" run big.toml > out 2> err); rc=$?
+  check "[ $rc -eq 2 ] && grep -q 'RLIMIT_AS' err" "ulimit -v 2000000: exit code $rc: $(cat err)"
+  check "[ ! -e big ]" "ulimit -v: wrote the output folder"
+  # the check trusted blindly: the allocation itself fails, and is reported cleanly (exit 1)
+  (ulimit -v 2000000; GRANHYDRO_MEMORY_AVAILABLE=1e30 "$exe" run big.toml > out 2> err); rc=$?
+  check "[ $rc -eq 1 ] && grep -q '^granhydro: error: .*allocat' err" "failed allocation: exit code $rc, expected 1: $(cat err)"
+  check "! grep -q 'terminate called' err" "failed allocation: std::terminate: $(cat err)"
+fi
 
 # a grid that fits runs, and `check` prints its estimate
 small_config small 5 > small.toml
