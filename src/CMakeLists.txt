@@ -22,6 +22,8 @@ set(GRANHYDRO_CORE_SOURCES
   io/history.cpp
   io/cycle_log.cpp
   driver/run.cpp
+  driver/eos_program.cpp
+  driver/memory.cpp
 )
 list(TRANSFORM GRANHYDRO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
