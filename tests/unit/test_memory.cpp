@@ -47,7 +47,7 @@ TEST(Memory, FieldsBytesIsWhatFieldsAllocates) {
   for (const auto& n : {std::array<int, 3>{1, 1, 64}, std::array<int, 3>{32, 1, 16}, std::array<int, 3>{8, 6, 10}}) {
     const Grid g = Grid::make(n[0], n[1], n[2], n[0], n[1], n[2]);
     const Fields f(g);
-    double bytes = double(f.U.span() + f.U0.span() + f.W.span()) * sizeof(double);
+    double bytes = double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span()) * sizeof(double);
     for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
     EXPECT_EQ(Fields::bytes(g), bytes) << n[0] << " x " << n[1] << " x " << n[2];
     EXPECT_LE(Fields::bytes(g), estimate_memory(grid_config(n[0], n[1], n[2])).total);

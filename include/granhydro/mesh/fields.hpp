@@ -31,7 +31,7 @@ struct Fields {
   // to 2^53 bytes and never overflows, whatever the extents.
   static double bytes(const Grid& g) {
     const double cells = double(g.NX()) * double(g.NY()) * double(g.NZ());
-    return double(sizeof(double)) * cells * double(2 * int(kNCons) + int(kNPrim) + int(kNCons) * g.active_dims());
+    return double(sizeof(double)) * cells * double(2 * int(kNCons) + int(kNPrim) + 1 + int(kNCons) * g.active_dims());
   }
 
   explicit Fields(const Grid& g) : grid(g) {
