@@ -34,7 +34,8 @@ std::string check_options(const EosTableOptions& o) {
   if (!(o.nu_hi > 0 && o.nu_hi < 1))
     return "--nu-max " + num(o.nu_hi) + " is out of range: must be a volume fraction in (0, 1)";
   if (o.nu_lo > o.nu_hi) return "--nu-min " + num(o.nu_lo) + " is above --nu-max " + num(o.nu_hi);
-  if (o.rows < 1 || o.rows > 100000) return "--rows " + std::to_string(o.rows) + " is out of range: must be in [1, 100000]";
+  if (o.rows < 1 || o.rows > 100000)
+    return "--rows " + std::to_string(o.rows) + " is out of range: must be in [1, 100000]";
   return "";
 }
 

@@ -173,8 +173,8 @@ class Runner {
     const Counters& c = sim_.counters();
     const double updates = double(steps) * sim_.grid().cells();
     std::printf("granhydro: %s at t = %.6g (cycle %.4g), step %ld: %ld steps in %s, %.3g cell-updates/s\n",
-                finished ? "done" : "stopped early", sim_.time(), period_ > 0 ? sim_.time() / period_ : 0.0, sim_.steps(), steps, hms(wall).c_str(),
-                wall > 0 ? updates / wall : 0.0);
+                finished ? "done" : "stopped early", sim_.time(), period_ > 0 ? sim_.time() / period_ : 0.0,
+                sim_.steps(), steps, hms(wall).c_str(), wall > 0 ? updates / wall : 0.0);
     std::printf("  floors: nu %.0f cell-steps (mass added %.4g = %.3g%% of the layer), T %.0f; nu_cap hits %.0f\n",
                 c.nu_floor_cells, c.mass_added, 100 * c.mass_added / std::fmax(sim_.totals().mass, 1e-300),
                 c.T_floor_cells, c.cap_cells);
@@ -354,13 +354,13 @@ int run_program(const RunOptions& opt) {
   const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
   if (!own_folder && fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec))
-      return fail(1, "cannot create output folder " + dir + ": output.dir = \"" + dir + "\" exists and is not a folder");
+      return fail(1, "cannot create output folder " + dir + ": output.dir = \"" + dir +
+                         "\" exists and is not a folder");
     bool empty = fs::is_empty(dir, ec);
     if (!empty && !opt.overwrite)
       return fail(2, "output folder " + dir + " exists and is not empty" +
-                         (restart ? " and is not the checkpoint's folder (" + folder_of(opt.restart_path).string() +
-                                        ")"
-                                  : std::string()) +
+                         (restart ? " and is not the checkpoint's (" + folder_of(opt.restart_path).string() + ")"
+                                  : "") +
                          ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" +
                          dir + "-2\")");
     if (!empty)
