@@ -596,7 +596,7 @@ TEST(ConfigDocs, RowsShowTypesAndRanges) {
   EXPECT_NE(md.find("| `nx` | integer | `168` | [1, 100000] | cells |"), std::string::npos);
   EXPECT_NE(md.find("| `e` | float | `0.7` | (0, 1] | - |"), std::string::npos);
   EXPECT_NE(md.find("| `nu_cap` | float | `0.645` | (0, granular.nu_max) | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `slip` | string | `\"no_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"),
+  EXPECT_NE(md.find("| `slip` | string | `\"free_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"),
             std::string::npos);
   EXPECT_NE(md.find("| `transport` | boolean | `true` | `true`, `false` | - |"), std::string::npos);
   EXPECT_NE(md.find("| `dt_max` | float | `1.0` | > numerics.dt_min | t0 |"), std::string::npos);

@@ -62,7 +62,7 @@ TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
   } catch (const ConfigError& e) {
     msg = e.what();
   }
-  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 362 PiB of memory"), std::string::npos)
+  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 370 PiB of memory"), std::string::npos)
       << msg;
   EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;
   EXPECT_NO_THROW(check_memory(grid_config(64, 1, 64)));

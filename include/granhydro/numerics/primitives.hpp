@@ -11,7 +11,7 @@ struct FloorReport {
   double mass_added = 0;      // particles those floors added
   double T_floor_cells = 0;   // cells raised to the temperature floor
   double energy_added = 0;    // energy the temperature floor added
-  double cap_cells = 0;       // cells with nu above nu_cap (g0 frozen there)
+  double cap_cells = 0;       // cells with nu above nu_cap (g0 continued linearly there)
   double bad_cells = 0;       // NaN/Inf anywhere or n <= 0: the run must stop
 };
 
