@@ -55,36 +55,38 @@ struct MassAndMax {
   }
 };
 
-// Mass-weighted histogram of q over [lo, lo + bins * width) (values past the top go to the top
-// bin): an array reduction, so the whole selection runs on the device.
+// Mass-weighted histogram of q: kBins bins over [lo, hi) and one more for q >= hi (the mass
+// above the range), an array reduction, so the whole selection runs on the device.
 constexpr int kBins = 64;
 struct MassHistogram {
   using value_type = double[];
   using size_type = unsigned;
-  size_type value_count = kBins;
+  size_type value_count = kBins + 1;
   Array4 W;
   Box box;
   CellQuantity q;
-  double lo, inv_width, idx, idz;
-  bool top_included;  // the first level: the maximum itself falls in the top bin
+  double lo, hi, inv_width, idx, idz;
   KOKKOS_INLINE_FUNCTION void operator()(const long id, value_type h) const {
     int k, j, i;
     box.index(id, k, j, i);
     const double x = cell_quantity(W, q, k, j, i, idx, idz);
     if (!(x >= lo)) return;
-    const double b = (x - lo) * inv_width;
-    if (b >= double(kBins) && !top_included) return;  // above this level's range: counted before
+    if (x >= hi) {
+      h[kBins] += W(PN, k, j, i);
+      return;
+    }
+    const double b = (x - lo) * inv_width;  // < kBins up to round-off at the top edge
     h[b < double(kBins - 1) ? int(b) : kBins - 1] += W(PN, k, j, i);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type h) const {
-    for (int b = 0; b < kBins; ++b) h[b] = 0.0;
+    for (int b = 0; b <= kBins; ++b) h[b] = 0.0;
   }
 #if KOKKOS_VERSION < 40000
   KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
 #else
   KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
 #endif
-    for (int b = 0; b < kBins; ++b) dst[b] += src[b];
+    for (int b = 0; b <= kBins; ++b) dst[b] += src[b];
   }
 };
 
@@ -139,15 +141,16 @@ double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction) {
   const double want = fraction * total;
   // Histogram refinement: each level bins [lo, hi) into 64 and keeps the bin where the mass
   // above reaches `want`; four levels narrow it to 64^-4 = 6e-8 of the maximum. Invariant:
-  // mass(q >= lo) >= want > mass(q >= hi) (up to the binning's round-off at bin edges).
-  double lo = 0.0, above = 0.0;  // `above`: mass with q >= hi
+  // mass(q >= lo) >= want, and the answer lies in [lo, hi].
+  double lo = 0.0;
   for (int level = 0; level < 4 && hi > lo; ++level) {
     const double width = (hi - lo) / kBins;
-    double h[kBins];
-    Kokkos::parallel_reduce("mass_histogram", policy, MassHistogram{kBins, f.W, box, q, lo, 1.0 / width, idx, idz, level == 0},
-                            h);
+    double h[kBins + 1];
+    Kokkos::parallel_reduce("mass_histogram", policy,
+                            MassHistogram{kBins + 1, f.W, box, q, lo, hi, 1.0 / width, idx, idz}, h);
+    double cum = h[kBins];  // mass with q >= hi
+    if (cum >= want) return hi;  // e.g. the maximum itself holds the fraction
     int bin = 0;
-    double cum = above;
     for (int b = kBins - 1; b >= 0; --b) {
       if (cum + h[b] >= want) {
         bin = b;
@@ -155,7 +158,6 @@ double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction) {
       }
       cum += h[b];
     }
-    above = cum;
     const double new_lo = lo + bin * width;
     hi = bin == kBins - 1 ? hi : lo + (bin + 1) * width;
     lo = new_lo;

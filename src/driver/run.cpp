@@ -72,7 +72,9 @@ class Runner {
       sim_.restore(restart->conserved, restart->time, restart->step, restart->dt, c);
       read_series();
       ma_since_history_ = get("ma_since_history");
-      stats_ = CycleStats(period_, get("layer_weight"));
+      // a checkpoint without the key (older) gets the weight of its own state
+      const double w = s.count("layer_weight") ? get("layer_weight") : sim_.totals().mass * cfg_.drive.g;
+      stats_ = CycleStats(period_, w);
       stats_.restore({get("cycle_index"), get("cycle_steps"), get("cycle_dt_sum"), get("cycle_ma_max"),
                       get("cycle_plate_force_max"), get("cycle_takeoff"), get("cycle_landing"),
                       get("cycle_fallback_start"), get("cycle_contact"), get("cycle_contact_known")},
@@ -80,7 +82,8 @@ class Runner {
     } else {
       stats_ = CycleStats(period_, sim_.totals().mass * cfg_.drive.g);
     }
-    sim_.set_per_step_mach(true);
+    // the per-step 1%-mass Mach number (five reductions a step) only where it is written
+    sim_.set_per_step_mach(period_ > 0 || cfg_.output.history_steps > 0);
     history_ = std::make_unique<HistoryWriter>(dir_ + "/history.csv", restart ? sim_.steps() : -1);
     if (period_ > 0)
       cycles_ = std::make_unique<CycleLog>(dir_ + "/cycles.csv", restart ? stats_.current().cycle : -1);
@@ -148,8 +151,9 @@ class Runner {
       }
     }
     if (code == 0) {
-      checkpoint();
+      // history first: the checkpoint then carries the per-step maximum already written
       if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) write_history();
+      checkpoint();
     }
     summary(seconds_since(t0), sim_.steps() - step_start, code == 0);
     return code;

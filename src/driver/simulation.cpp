@@ -120,7 +120,7 @@ double Simulation::step(double dt_cap) {
     KernelTimes::Scope s(times_, "step_limits");
     limits_ = step_limits(fields_, cfg_.granular, nc.transport, nc.collisional_loss);
   }
-  double dt = limits_.dt(nc.cfl, nc.cfl_diffusive);
+  double dt = limits_.dt(nc.cfl, nc.cfl_diffusive, nc.positivity_cfl);
   if (step_ > 0 && dt_last_ > 0) dt = std::fmin(dt, nc.dt_growth * dt_last_);
   dt = std::fmin(dt, nc.dt_max);
   double dt_free = dt;  // before landing on an output time: the growth cap starts from this

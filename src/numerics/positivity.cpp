@@ -100,9 +100,13 @@ struct FallbackRound {
   KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
     const double fl = flag(0, k, j, i);
     if (fl == round) {
-      // The whole cell first-order, from the primitives of the stage's input.
+      // The whole cell first-order, from the stage's input: U itself for a cell flagged by the
+      // update (it was not written), else (corrected in an earlier round) rebuilt from W, which
+      // agrees with it to round-off.
       double Ui[kNCons], Fdum[kNCons];
       cell_state<0>(W, k, j, i, false, Ui, Fdum);
+      if (round == 1.0)
+        for (int v = 0; v < kNCons; ++v) Ui[v] = U(v, k, j, i);
       double acc[kNCons] = {0, 0, 0, 0, 0};
       if (idx != 0.0) add_first_order_divergence<0>(W, k, j, i, kbot, ktop, idx, acc);
       if (idy != 0.0) add_first_order_divergence<1>(W, k, j, i, kbot, ktop, idy, acc);

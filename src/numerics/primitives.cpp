@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "granhydro/numerics/positivity.hpp"
+
 namespace granhydro {
 namespace {
 
@@ -85,9 +87,9 @@ BadCell find_bad_cell(const Fields& f) {
   for (int k = 0; k < gr.nz; ++k)
     for (int j = 0; j < gr.ny; ++j)
       for (int i = 0; i < gr.nx; ++i) {
-        bool bad = !(U(IDN, k + gr.gz, j + gr.gy, i + gr.gx) > 0.0);
-        for (int v = 0; v < kNCons; ++v) bad |= !std::isfinite(U(v, k + gr.gz, j + gr.gy, i + gr.gx));
-        if (bad) {
+        double u[kNCons];
+        for (int v = 0; v < kNCons; ++v) u[v] = U(v, k + gr.gz, j + gr.gy, i + gr.gx);
+        if (!admissible(u)) {  // non-finite, n <= 0 or negative internal energy
           b.i = i; b.j = j; b.k = k;
           for (int v = 0; v < kNCons; ++v) b.u[v] = U(v, k + gr.gz, j + gr.gy, i + gr.gx);
           return b;

@@ -36,9 +36,9 @@ struct Limits {
 
 }  // namespace
 
-double StepLimits::dt(double cfl, double cfl_diffusive) const {
+double StepLimits::dt(double cfl, double cfl_diffusive, double positivity_cfl) const {
   const double diff = dmin(dmin(viscous, thermal), cooling);
-  return dmin(dmin(cfl * acoustic, cfl_diffusive * diff), positivity);
+  return dmin(dmin(cfl * acoustic, cfl_diffusive * diff), positivity_cfl * positivity);
 }
 
 StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss) {

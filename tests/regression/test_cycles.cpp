@@ -36,14 +36,27 @@ int column(const std::vector<std::string>& header, const std::string& name) {
   return 0;
 }
 
-int run_column(const std::string& dir, int history_steps) {
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_column(const std::string& dir, int history_steps, double cycles = 3, const std::string& restart = "",
+               long max_steps = 0) {
   char tmpl[] = "/tmp/granhydro_cycles_XXXXXX";
   const std::string root = mkdtemp(tmpl);
   std::ofstream(root + "/c.toml") << "[grid]\nnx = 1\nny = 1\nnz = 40\nLx = 1\nLy = 1\nLz = 40\n"
-                                     "[drive]\nGamma = 3.0\n[run]\ncycles = 3\n[output]\ndir = \""
+                                     "[drive]\nGamma = 3.0\n[run]\ncycles = " << cycles << "\n[output]\ndir = \""
                                   << dir << "\"\nhistory_steps = " << history_steps << "\ncheckpoint_cycles = 0\n";
   RunOptions o;
   o.config_path = root + "/c.toml";
+  o.overrides = {"run.max_steps=" + std::to_string(max_steps)};
+  if (!restart.empty()) {
+    o.config_path.clear();
+    o.restart_path = restart;
+  }
   o.overwrite = true;
   o.quiet = true;
   return run_program(o);
@@ -84,4 +97,19 @@ TEST(Cycles, MaMaxIsOverEveryStepAndIndependentOfTheHistoryInterval) {
   double all = 0;
   for (size_t r = 1; r < every.size(); ++r) all = std::max(all, std::atof(every[r][cm].c_str()));
   EXPECT_NEAR(sparse_max, all, 1e-5 * all);
+}
+
+// A run stopped in the middle of a cycle and restarted writes the same cycles.csv and history as an
+// uninterrupted one: the cycle in progress and the per-step maximum since the last history line
+// travel in the checkpoint.
+TEST(Cycles, RestartMidCycleContinuesTheCycleRowsBitForBit) {
+  char tmpl[] = "/tmp/granhydro_cycles_rs_XXXXXX";
+  const std::string root = mkdtemp(tmpl);
+  ASSERT_EQ(run_column(root + "/a", 50, 3), 0);
+  // stopped by a step count (a stop at an end time would land a shortened step there), mid-cycle 1
+  ASSERT_EQ(run_column(root + "/b", 50, 3, "", 2450), 0);  // a multiple of history_steps: no extra row
+  ASSERT_EQ(run_column(root + "/b", 50, 3, root + "/b/checkpoint.h5", 0), 0);
+  EXPECT_EQ(read_all(root + "/a/cycles.csv"), read_all(root + "/b/cycles.csv"));
+  EXPECT_EQ(read_all(root + "/a/history.csv"), read_all(root + "/b/history.csv"));
+  EXPECT_EQ(read_csv(root + "/a/cycles.csv").size(), 4u);
 }

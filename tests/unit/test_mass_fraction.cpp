@@ -50,3 +50,31 @@ TEST(MassFraction, HistogramRefinementEqualsTheSortedExactValue) {
     EXPECT_NEAR(got, exact, 1e-7 * top) << fraction;
   }
 }
+
+// Edge cases of the refinement: every cell at the same Mach number (the answer is that value, the
+// maximum), and a maximum cell that alone holds more than the fraction.
+TEST(MassFraction, UniformFieldAndAHeavyMaximumAreExact) {
+  SimConfig c;
+  c.grid = GridConfig{16, 1, 16, 16.0, 1.0, 16.0, true};
+  c.drive.g = 0.0;
+  c.drive.Gamma = 0.0;
+  Simulation sim(c);
+  sim.set_state([](double, double, double) {
+    PointState p;
+    p.n = 0.3;
+    p.T = 1.0;
+    p.u[0] = 2.0;
+    return p;
+  });
+  const double ma = sim.primitive(PVX)[0] / sim.primitive(PC)[0];
+  EXPECT_DOUBLE_EQ(sim.mass_fraction_max(CellQuantity::mach, 0.01), ma);
+  sim.set_state([](double x, double, double z) {
+    PointState p;
+    p.n = (x < 1 && z < 1) ? 1.0 : 0.001;  // one cell: 80% of the mass, moving fastest
+    p.T = 1.0;
+    p.u[0] = (x < 1 && z < 1) ? 5.0 : 0.1;
+    return p;
+  });
+  const auto u = sim.primitive(PVX), cs = sim.primitive(PC);
+  EXPECT_DOUBLE_EQ(sim.mass_fraction_max(CellQuantity::mach, 0.01), u[0] / cs[0]);
+}

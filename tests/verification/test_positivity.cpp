@@ -115,3 +115,34 @@ TEST(Positivity, ColdGasThrownAtThePlateConservesMassAndEnergyToRoundOff) {
   EXPECT_NEAR(t.energy, t0.energy + k.energy_added - k0.energy_added, 1e-13 * t0.energy);
   for (double n : sim.primitive(PN)) ASSERT_GT(n, 0.0);
 }
+
+// Past its CFL condition the first-order fallback is no longer guaranteed: with the acoustic and
+// positivity limits relaxed threefold the cold gas at the plate leaves fallback cells inadmissible,
+// and the driver must retake those steps from their start with half the dt, discarding what the
+// failed attempt counted, and stay exactly conservative.
+TEST(Positivity, StepsPastTheFallbacksCflConditionAreRetakenWithHalfTheDt) {
+  SimConfig c;
+  c.grid = GridConfig{1, 1, 100, 1.0, 1.0, 100.0, false};
+  c.drive.g = 0.0;
+  c.drive.Gamma = 0.0;
+  c.granular.e = 1.0;
+  c.numerics.cfl = 3.0;             // not allowed in a config file (cfl <= 1): a test hook
+  c.numerics.positivity_cfl = 3.0;
+  Simulation sim(c);
+  sim.set_state([](double, double, double) {
+    PointState s;
+    s.n = 0.5;
+    s.T = 1e-4;
+    s.u[2] = -5.0;
+    return s;
+  });
+  const Totals t0 = sim.totals();
+  const Counters k0 = sim.counters();
+  for (int s = 0; s < 300; ++s) ASSERT_NO_THROW(sim.step()) << "step " << s;
+  const Counters& k = sim.counters();
+  std::printf("retries %.0f, fallback %.0f cells\n", k.step_retries, k.fallback_cells);
+  EXPECT_GT(k.step_retries, 0) << "no step needed a retry: the test tests nothing";
+  const Totals t = sim.totals();
+  EXPECT_NEAR(t.mass, t0.mass + k.mass_added - k0.mass_added, 1e-13 * t0.mass);
+  EXPECT_NEAR(t.energy, t0.energy + k.energy_added - k0.energy_added, 1e-12 * t0.energy);
+}

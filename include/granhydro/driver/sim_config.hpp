@@ -51,6 +51,9 @@ struct NumericsConfig {
   double dt_growth = 1.2;        // dt may grow at most by this factor per step
   double dt_min = 1e-10;         // abort when dt falls below this
   double dt_max = 1.0;           // never step further than this
+  // Factor on the positivity limit dt <= 1/sum_d max(|u_d| + c)/dx_d (numerics/positivity). Not a
+  // config key: 1 is the guarantee's bound; tests raise it to exercise the step retry.
+  double positivity_cfl = 1.0;
 };
 
 struct InitConfig {
