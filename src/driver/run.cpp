@@ -210,9 +210,9 @@ class Runner {
                 c.energy_added, c.fallback_cells, c.step_retries);
     double total = 0;
     for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
-    std::printf("  %-16s %10s %7s\n", "kernel", "seconds", "share");
+    std::printf("  %-20s %10s %7s\n", "kernel", "seconds", "share");
     for (const auto& kv : sim_.kernel_times().seconds())
-      std::printf("  %-16s %10.3f %6.1f%%\n", kv.first.c_str(), kv.second, total > 0 ? 100 * kv.second / total : 0.0);
+      std::printf("  %-20s %10.3f %6.1f%%\n", kv.first.c_str(), kv.second, total > 0 ? 100 * kv.second / total : 0.0);
     std::fflush(stdout);
   }
 

@@ -90,6 +90,7 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   }
   if (!cfg_.grid.periodic_z && fields_.grid.active(2)) {
     // The wall fluxes of this stage enter the step with the stage's weight in the RK combination.
+    KernelTimes::Scope s(times_, "diagnostics");
     const WallForces w = wall_forces(fields_);
     plate += flux_weight * w.plate;
     ceiling += flux_weight * w.ceiling;
@@ -166,7 +167,10 @@ double Simulation::step(double dt_cap) {
   ++step_;
   dt_last_ = dt_free;
   dt_taken_ = dt;
-  if (per_step_mach_) diag_.ma_1pct = mass_fraction_max(CellQuantity::mach);
+  if (per_step_mach_) {
+    KernelTimes::Scope s(times_, "diagnostics");
+    diag_.ma_1pct = mass_fraction_max(CellQuantity::mach);
+  }
   return dt;
 }
 
