@@ -7,8 +7,6 @@
 namespace granhydro {
 namespace {
 
-KOKKOS_INLINE_FUNCTION bool finite(double x) { return x == x && x - x == 0.0; }
-
 struct ConsToPrim {
   Array4 U, W;
   Box box;
@@ -22,7 +20,7 @@ struct ConsToPrim {
     double n = U(IDN, k, j, i);
     const double mx = U(IMX, k, j, i), my = U(IMY, k, j, i), mz = U(IMZ, k, j, i);
     double E = U(IEN, k, j, i);
-    if (!(n > 0.0) || !finite(n) || !finite(mx) || !finite(my) || !finite(mz) || !finite(E)) {
+    if (!(n > 0.0) || !is_finite(n) || !is_finite(mx) || !is_finite(my) || !is_finite(mz) || !is_finite(E)) {
       bad += 1.0;
       n = n_floor;  // keep the rest of the sweep finite; the driver stops the run
       E = 1.5 * n * T_floor;

@@ -6,8 +6,6 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-fails=0; n=0
-check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 mkdir "$work/cwd"; cd "$work/cwd"
 
 "$exe" eos-table > ../out 2> ../err; rc=$?
@@ -53,5 +51,4 @@ for bad in "--T -1:--T -1 is out of range: must be a finite number > 0" \
     "eos-table $opts: exit code $rc: $(cat ../err)"
 done
 check "[ -z \"\$(ls -A | grep -v '^t.csv$\|^new.csv$')\" ]" "eos-table wrote $(ls -A) into the working directory"
-echo "$((n - fails)) passed, $fails failed"
-[ $fails -eq 0 ]
+report_checks

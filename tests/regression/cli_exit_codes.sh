@@ -7,8 +7,6 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-fails=0; n=0
-check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 cd "$work"
 expect() {  # expect CODE WHAT MESSAGE-SUBSTRING run-arguments...
   local want=$1 what=$2 msg=$3; shift 3
@@ -30,5 +28,4 @@ expect 0 "--overwrite" "" ok.toml --overwrite
 expect 2 "missing checkpoint" "cannot be read" --restart nowhere/checkpoint.h5
 small_config wall 1000000 "wall_limit_s = 0.5" > wall.toml
 expect 4 "wall-time limit" "wall-time limit of 0.5 s reached" wall.toml
-echo "$((n - fails)) passed, $fails failed"
-[ $fails -eq 0 ]
+report_checks

@@ -6,8 +6,6 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-fails=0; n=0
-check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 cd "$work"
 
 # nx = ny = nz = 100000: every key in range, 10^15 cells
@@ -45,5 +43,4 @@ small_config small 5 > small.toml
 check "[ $rc -eq 0 ] && grep -q '^# memory: about .* needed, .* available' out" "check small: $rc: $(cat out err)"
 "$exe" run small.toml --quiet > out 2> err; rc=$?
 check "[ $rc -eq 0 ]" "run small: exit code $rc: $(cat err)"
-echo "$((n - fails)) passed, $fails failed"
-[ $fails -eq 0 ]
+report_checks

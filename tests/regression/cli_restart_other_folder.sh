@@ -6,8 +6,6 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-fails=0; n=0
-check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 cd "$work"
 small_config A 30 "checkpoint_cycles = 0
 history_steps = 10" > a.toml
@@ -40,5 +38,4 @@ for d in C D; do
   "$exe" run --restart A/checkpoint.h5 --set output.dir=$d --set run.max_steps=60 --quiet > out 2> err; rc=$?
   check "[ $rc -eq 0 ] && [ -f $d/checkpoint.h5 ]" "restart into new/empty $d: exit code $rc: $(cat err)"
 done
-echo "$((n - fails)) passed, $fails failed"
-[ $fails -eq 0 ]
+report_checks

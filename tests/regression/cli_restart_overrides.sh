@@ -6,8 +6,6 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-fails=0; n=0
-check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
 cd "$work"
 small_config A 20 "checkpoint_cycles = 0" > a.toml
 "$exe" run a.toml --quiet > log 2>&1 || { echo "run A failed: $(cat log)"; exit 1; }
@@ -23,5 +21,4 @@ done
 check "[ \"$(cat A/* | md5sum)\" = \"$before\" ]" "a refused restart changed A's files"
 "$exe" run --restart A/checkpoint.h5 --set run.max_steps=30 --set output.history_steps=5 --quiet > out 2> err; rc=$?
 check "[ $rc -eq 0 ] && grep -q 'step 30' out" "run.* and output.* overrides: exit code $rc: $(cat err)"
-echo "$((n - fails)) passed, $fails failed"
-[ $fails -eq 0 ]
+report_checks

@@ -17,3 +17,9 @@ ${3:-}
 TOML
 }
 export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
+
+# check CONDITION DESCRIPTION: count a check, report it when CONDITION (eval'ed) fails;
+# report_checks at the end prints the tally and exits non-zero on any failure.
+fails=0; n=0
+check() { n=$((n+1)); if eval "$1"; then :; else echo "FAIL: $2"; fails=$((fails+1)); fi; }
+report_checks() { echo "$((n - fails)) passed, $fails failed"; [ $fails -eq 0 ]; }

@@ -57,6 +57,27 @@ double run_case(const Case& c) {
   return k.fallback_cells;
 }
 
+// A 1D column with walls, no gravity, elastic grains, and a cold dense gas thrown at the plate
+// at Mach ~250 in it.
+SimConfig cold_gas_column() {
+  SimConfig c;
+  c.grid = GridConfig{1, 1, 100, 1.0, 1.0, 100.0, false};
+  c.drive.g = 0.0;
+  c.drive.Gamma = 0.0;
+  c.granular.e = 1.0;
+  return c;
+}
+
+void throw_cold_gas_at_the_plate(Simulation& sim) {
+  sim.set_state([](double, double, double) {
+    PointState s;
+    s.n = 0.5;
+    s.T = 1e-4;
+    s.u[2] = -5.0;
+    return s;
+  });
+}
+
 }  // namespace
 
 // The 1D column of issue 7's trial (Lz = 80 sigma): at dz = sigma 19 of these 32 stopped with
@@ -90,19 +111,8 @@ TEST(Positivity, Small3dBox) {
 // inadmissible there, the fallback must catch every such cell, and the scheme stays exactly
 // conservative: mass and energy change only by what the floors add (walls at rest do no work).
 TEST(Positivity, ColdGasThrownAtThePlateConservesMassAndEnergyToRoundOff) {
-  SimConfig c;
-  c.grid = GridConfig{1, 1, 100, 1.0, 1.0, 100.0, false};
-  c.drive.g = 0.0;
-  c.drive.Gamma = 0.0;
-  c.granular.e = 1.0;
-  Simulation sim(c);
-  sim.set_state([](double, double, double) {
-    PointState s;
-    s.n = 0.5;
-    s.T = 1e-4;
-    s.u[2] = -5.0;
-    return s;
-  });
+  Simulation sim(cold_gas_column());
+  throw_cold_gas_at_the_plate(sim);
   const Totals t0 = sim.totals();
   const Counters k0 = sim.counters();  // the constructor's hydrostatic state was floored
   for (int s = 0; s < 2000; ++s) sim.step();
@@ -121,21 +131,11 @@ TEST(Positivity, ColdGasThrownAtThePlateConservesMassAndEnergyToRoundOff) {
 // and the driver must retake those steps from their start with half the dt, discarding what the
 // failed attempt counted, and stay exactly conservative.
 TEST(Positivity, StepsPastTheFallbacksCflConditionAreRetakenWithHalfTheDt) {
-  SimConfig c;
-  c.grid = GridConfig{1, 1, 100, 1.0, 1.0, 100.0, false};
-  c.drive.g = 0.0;
-  c.drive.Gamma = 0.0;
-  c.granular.e = 1.0;
+  SimConfig c = cold_gas_column();
   c.numerics.cfl = 3.0;             // not allowed in a config file (cfl <= 1): a test hook
   c.numerics.positivity_cfl = 3.0;
   Simulation sim(c);
-  sim.set_state([](double, double, double) {
-    PointState s;
-    s.n = 0.5;
-    s.T = 1e-4;
-    s.u[2] = -5.0;
-    return s;
-  });
+  throw_cold_gas_at_the_plate(sim);
   const Totals t0 = sim.totals();
   const Counters k0 = sim.counters();
   for (int s = 0; s < 300; ++s) ASSERT_NO_THROW(sim.step()) << "step " << s;
