@@ -5,6 +5,7 @@ set(GRANHYDRO_CORE_SOURCES
   physics/hydrostatic.cpp
   numerics/primitives.cpp
   numerics/flux.cpp
+  numerics/viscous_flux.cpp
   numerics/update.cpp
   numerics/positivity.cpp
   numerics/timestep.cpp

@@ -1,0 +1,97 @@
+// The Navier-Stokes part of the face fluxes: stress, heat flux and their wall conditions.
+#include <cmath>
+
+#include "granhydro/mesh/loops.hpp"
+#include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/stencil.hpp"
+
+namespace granhydro {
+namespace {
+
+// Navier-Stokes fluxes at the face between cells a (offset -1 along D) and b (offset 0):
+// -tau_Dm on momentum, -tau_Dm u_m + q_D on energy, with q = -kappa grad T. Normal derivatives are
+// one-cell differences, transverse ones the mean of the two cells' centred differences; the
+// coefficients are the mean of the two cells'. At the walls the mirrored ghosts make this the
+// no-slip (or free-slip) and adiabatic condition; the inelastic wall adds its sink here.
+template <int D>
+struct ViscousFlux {
+  Array4 W, F;
+  Box faces;
+  double inv_dx[3];   // 1/spacing, 0 for an inactive direction
+  bool sink;          // inelastic walls
+  double sink_coeff;  // (1 - e_w^2) / sqrt(2 pi)
+  int kbot, ktop;
+  Granular g;
+
+  KOKKOS_INLINE_FUNCTION double grad(int v, int k, int j, int i, int t) const {
+    // d W(v)/dx_t at the face
+    if (t == D) return (W(v, k, j, i) - at<D>(W, v, k, j, i, -1)) * inv_dx[D];
+    if (inv_dx[t] == 0.0) return 0.0;
+    const int di = t == 0, dj = t == 1, dk = t == 2;
+    const int ai = i - (D == 0), aj = j - (D == 1), ak = k - (D == 2);  // cell a
+    const double db = W(v, k + dk, j + dj, i + di) - W(v, k - dk, j - dj, i - di);
+    const double da = W(v, ak + dk, aj + dj, ai + di) - W(v, ak - dk, aj - dj, ai - di);
+    return 0.25 * (da + db) * inv_dx[t];
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
+    const double mu = 0.5 * (W(PMU, k, j, i) + at<D>(W, PMU, k, j, i, -1));
+    const double lam = 0.5 * (W(PLAM, k, j, i) + at<D>(W, PLAM, k, j, i, -1));
+    const double kap = 0.5 * (W(PKAP, k, j, i) + at<D>(W, PKAP, k, j, i, -1));
+    double du[3][3];  // du[m][t] = d u_m / d x_t
+    for (int m = 0; m < 3; ++m)
+      for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, k, j, i, t);
+    const double div = du[0][0] + du[1][1] + du[2][2];
+    double energy = 0.0;
+    for (int m = 0; m < 3; ++m) {
+      double tau = mu * (du[D][m] + du[m][D]);
+      if (m == D) tau += (lam - (2.0 / 3.0) * mu) * div;
+      const double u_face = 0.5 * (W(PVX + m, k, j, i) + at<D>(W, PVX + m, k, j, i, -1));
+      F(IMX + m, k, j, i) -= tau;
+      energy -= tau * u_face;
+    }
+    double q = -kap * grad(PT, k, j, i, D);
+    const bool wall = D == 2 && (k == kbot || k == ktop);
+    if (wall) {
+      // A wall can only push: the *total* normal momentum flux (the inviscid wall pressure plus
+      // the viscous normal stress -(lambda + 4mu/3) du_z/dz) is clipped at >= 0, or a layer
+      // lifting off the plate would be pulled back by its own viscous stress. The wall is at rest,
+      // so it does no work whatever force it exerts: no stress-work flux through it (the mirrored
+      // ghosts make it zero already; written out so the clip cannot change it).
+      F(IMZ, k, j, i) = dmax(F(IMZ, k, j, i), 0.0);
+      energy = 0.0;
+    }
+    if (D == 2 && sink && wall) {
+      // Inelastic wall (brief §4): energy flux (1 - e_w^2) g0 n T sqrt(T/(2 pi)) into the wall.
+      const int kin = k == kbot ? k : k - 1;
+      const double n = W(PN, kin, j, i), T = W(PT, kin, j, i);
+      const double out = sink_coeff * g.g0(g.volume_fraction(n)) * n * T * kmath::sqrt(T);
+      q = k == kbot ? -out : out;
+    }
+    F(IEN, k, j, i) += energy + q;
+  }
+};
+
+template <int D>
+void launch_viscous(const Fields& f, const FluxParams& p) {
+  const Grid& gr = f.grid;
+  const bool walls = D == 2 && p.z_walls;
+  ViscousFlux<D> k{f.W, f.F[D], gr.faces(D),
+                   {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
+                    gr.active(2) ? 1.0 / gr.dz : 0.0},
+                   walls && p.walls.thermal == WallThermal::inelastic,
+                   (1.0 - p.walls.e_wall * p.walls.e_wall) / std::sqrt(2.0 * kPi),
+                   walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1, p.granular};
+  const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
+  for_each_cell(names[D], k.faces, k);
+}
+
+}  // namespace
+
+void viscous_flux(const Fields& f, int dir, const FluxParams& p) {
+  if (dir == 0) launch_viscous<0>(f, p);
+  else if (dir == 1) launch_viscous<1>(f, p);
+  else launch_viscous<2>(f, p);
+}
+
+}  // namespace granhydro
