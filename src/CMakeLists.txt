@@ -6,6 +6,7 @@ set(GRANHYDRO_CORE_SOURCES
   numerics/primitives.cpp
   numerics/flux.cpp
   numerics/viscous_flux.cpp
+  numerics/super_time_step.cpp
   numerics/update.cpp
   numerics/positivity.cpp
   numerics/timestep.cpp
@@ -15,6 +16,7 @@ set(GRANHYDRO_CORE_SOURCES
   diagnostics/snapshot_fields.cpp
   driver/initial_state.cpp
   driver/simulation.cpp
+  driver/split_step.cpp
   version_info.cpp
   io/config_file.cpp
   io/snapshot.cpp

@@ -24,6 +24,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_granular_device.cpp
   unit/test_mass_fraction.cpp
   unit/test_memory.cpp
+  unit/test_rkl2_coefficients.cpp
 )
 
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
@@ -38,6 +39,7 @@ granhydro_add_tests(verification_tests verification 600
   verification/test_shaken.cpp
   verification/test_positivity.cpp
   verification/test_walls.cpp
+  verification/test_super_time_step.cpp
 )
 
 granhydro_add_tests(long_tests long 1800

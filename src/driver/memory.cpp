@@ -55,7 +55,7 @@ MemoryEstimate estimate_memory(const SimConfig& c, bool restart) {
   const double cells = double(g.nx) * double(g.ny) * double(g.nz);
   const double ghosted = double(g.NX()) * double(g.NY()) * double(g.NZ());
   MemoryEstimate m;
-  m.fields = Fields::bytes(g);
+  m.fields = Fields::bytes(g, uses_super_time_stepping(c.numerics));
   // Host buffers, in values: the initial state (kNCons ghosted arrays); a checkpoint (the conserved
   // copy, then HDF5's in-memory image and its copy: 3 x kNCons); a snapshot (9 fields, then 2 x the
   // image). Device backends also mirror U (checkpoint) and W (snapshot) to the host.

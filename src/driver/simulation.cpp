@@ -6,9 +6,17 @@
 #include "granhydro/boundary/walls.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/positivity.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/update.hpp"
 
 namespace granhydro {
+
+const char* step_bound_name(StepBound b) {
+  static const char* names[] = {"acoustic", "positivity", "viscous", "thermal", "cooling",
+                                "growth", "dt_max", "output", "retry"};
+  const int i = int(b);
+  return i >= 0 && i < int(StepBound::kCount) ? names[i] : "?";
+}
 
 namespace {
 using HostArray = Kokkos::View<double****, Kokkos::LayoutRight, Kokkos::HostSpace>;
@@ -16,9 +24,11 @@ using HostArray = Kokkos::View<double****, Kokkos::LayoutRight, Kokkos::HostSpac
 
 Simulation::Simulation(const SimConfig& cfg)
     : cfg_(cfg),
-      fields_(Grid::make(cfg.grid.nx, cfg.grid.ny, cfg.grid.nz, cfg.grid.Lx, cfg.grid.Ly, cfg.grid.Lz)),
+      fields_(Grid::make(cfg.grid.nx, cfg.grid.ny, cfg.grid.nz, cfg.grid.Lx, cfg.grid.Ly, cfg.grid.Lz),
+              uses_super_time_stepping(cfg.numerics)),
       halo_(std::make_unique<PeriodicHalo>(fields_.grid, cfg.grid.periodic_z)),
-      plate_(Plate::from(cfg.drive)) {
+      plate_(Plate::from(cfg.drive)),
+      split_(uses_super_time_stepping(cfg.numerics)) {
   HostArray h("U_init", int(kNCons), fields_.grid.NZ(), fields_.grid.NY(), fields_.grid.NX());
   initial_state(cfg_, fields_.grid, h);
   Kokkos::deep_copy(fields_.U, h);
@@ -64,13 +74,14 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   const NumericsConfig& nc = cfg_.numerics;
   const double g_eff = plate_.g > 0 ? plate_.g_eff(t_stage) : 0.0;
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
+  const bool loss = nc.collisional_loss && !split_;  // split: integrated exactly, apart
   for (int d = 0; d < 3; ++d) {
     if (!fields_.grid.active(d)) continue;
     {
       KernelTimes::Scope s(times_, "inviscid_flux");
       inviscid_flux(fields_, d, fp);
     }
-    if (nc.transport) {
+    if (nc.transport && !split_) {
       KernelTimes::Scope s(times_, "viscous_flux");
       viscous_flux(fields_, d, fp);
     }
@@ -78,12 +89,12 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   double flagged;
   {
     KernelTimes::Scope s(times_, "update");
-    flagged = update_stage(fields_, StageParams{dt, a, b, g_eff, nc.collisional_loss});
+    flagged = update_stage(fields_, StageParams{dt, a, b, g_eff, loss});
   }
   bool ok = true;
   if (flagged > 0) {
     KernelTimes::Scope s(times_, "positivity_fallback");
-    const FallbackParams pp{cfg_.granular, dt, a, b, g_eff, nc.collisional_loss, !cfg_.grid.periodic_z};
+    const FallbackParams pp{cfg_.granular, dt, a, b, g_eff, loss, !cfg_.grid.periodic_z};
     const FallbackReport rep = positivity_fallback(fields_, *halo_, pp, flagged);
     tally.fallback_cells += rep.cells;
     ok = rep.unresolved == 0;
@@ -98,34 +109,60 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   return ok;
 }
 
-bool Simulation::try_step(double dt, Counters& tally) {
-  const NumericsConfig& nc = cfg_.numerics;
-  double plate = 0, ceiling = 0;
-  if (nc.integrator == Integrator::euler) {
-    if (!rhs_and_update(t_, dt, 0.0, 1.0, 1.0, tally, plate, ceiling)) return false;
-  } else {
-    // Heun: U = U0/2 + (U1 + dt L(U1))/2 = U0 + dt (L(U0) + L(U1))/2, so each stage's fluxes
-    // weigh 1/2, and a floor applied to U1 keeps half its weight.
-    if (!rhs_and_update(t_, dt, 0.0, 1.0, 0.5, tally, plate, ceiling)) return false;
-    refresh_primitives(t_ + dt, tally, 0.5);
-    if (!rhs_and_update(t_ + dt, dt, 0.5, 0.5, 0.5, tally, plate, ceiling)) return false;
+bool Simulation::hyperbolic_step(double dt, Counters& tally, double& plate, double& ceiling) {
+  if (split_) {
+    KernelTimes::Scope s(times_, "update");
+    Kokkos::deep_copy(fields_.U0, fields_.U);  // the RK base (explicit: step() copied it already)
   }
+  if (cfg_.numerics.integrator == Integrator::euler) return rhs_and_update(t_, dt, 0.0, 1.0, 1.0, tally, plate, ceiling);
+  // Heun: U = U0/2 + (U1 + dt L(U1))/2 = U0 + dt (L(U0) + L(U1))/2, so each stage's fluxes
+  // weigh 1/2, and a floor applied to U1 keeps half its weight.
+  if (!rhs_and_update(t_, dt, 0.0, 1.0, 0.5, tally, plate, ceiling)) return false;
+  refresh_primitives(t_ + dt, tally, 0.5);
+  return rhs_and_update(t_ + dt, dt, 0.5, 0.5, 0.5, tally, plate, ceiling);
+}
+
+bool Simulation::try_step(double dt, Counters& tally) {
+  if (split_) return try_split_step(dt, tally);
+  double plate = 0, ceiling = 0;
+  if (!hyperbolic_step(dt, tally, plate, ceiling)) return false;
   diag_.plate_force = plate;
   diag_.ceiling_force = ceiling;
+  info_.sts_stages = 0;
   return true;
 }
 
-double Simulation::step(double dt_cap) {
+double Simulation::choose_dt(double dt_cap, double& dt_free) {
   const NumericsConfig& nc = cfg_.numerics;
   {
     KernelTimes::Scope s(times_, "step_limits");
-    limits_ = step_limits(fields_, cfg_.granular, nc.transport, nc.collisional_loss);
+    limits_ = step_limits(fields_, cfg_.granular, nc.transport, nc.collisional_loss, split_);
   }
-  double dt = limits_.dt(nc.cfl, nc.cfl_diffusive, nc.positivity_cfl);
-  if (step_ > 0 && dt_last_ > 0) dt = std::fmin(dt, nc.dt_growth * dt_last_);
-  dt = std::fmin(dt, nc.dt_max);
-  double dt_free = dt;  // before landing on an output time: the growth cap starts from this
-  dt = std::fmin(dt, dt_cap);
+  // The candidates, smallest wins (ties: the first named).
+  double dt = nc.cfl * limits_.acoustic;
+  StepBound bound = StepBound::acoustic;
+  auto consider = [&](double candidate, StepBound b) {
+    if (candidate < dt) {
+      dt = candidate;
+      bound = b;
+    }
+  };
+  consider(nc.positivity_cfl * limits_.positivity, StepBound::positivity);
+  if (split_) {
+    // Each half step of RKL2 covers dt/2 <= reach(s_max) * the Euler limit of the parabolic part.
+    const double reach = 2.0 * rkl2_reach(nc.sts_max_stages) * nc.cfl_diffusive;
+    consider(reach * limits_.viscous, StepBound::viscous);
+    consider(reach * limits_.thermal, StepBound::thermal);
+  } else {
+    consider(nc.cfl_diffusive * limits_.viscous, StepBound::viscous);
+    consider(nc.cfl_diffusive * limits_.thermal, StepBound::thermal);
+    consider(nc.cfl_diffusive * limits_.cooling, StepBound::cooling);
+  }
+  if (step_ > 0 && dt_last_ > 0) consider(nc.dt_growth * dt_last_, StepBound::growth);
+  consider(nc.dt_max, StepBound::dt_max);
+  dt_free = dt;  // before landing on an output time: the growth cap starts from this
+  consider(dt_cap, StepBound::output);
+  info_.bound = bound;
   if (!(dt_free >= nc.dt_min)) {
     char msg[400];
     std::snprintf(msg, sizeof msg,
@@ -135,9 +172,18 @@ double Simulation::step(double dt_cap) {
                   limits_.cooling);
     throw SolverError(msg);
   }
+  return dt;
+}
+
+double Simulation::step(double dt_cap) {
+  double dt_free = 0;
+  double dt = choose_dt(dt_cap, dt_free);
+  // Where a retaken step restarts: U0 (the RK base) for the explicit step, U_step for the split
+  // one, whose sub-steps use U0 as their own base.
+  const Array4& start = split_ ? fields_.U_step : fields_.U0;
   {
     KernelTimes::Scope s(times_, "update");
-    Kokkos::deep_copy(fields_.U0, fields_.U);  // the RK base, and where a retaken step restarts
+    Kokkos::deep_copy(start, fields_.U);
   }
   constexpr int kMaxRetries = 30;
   for (int attempt = 0;; ++attempt) {
@@ -157,7 +203,8 @@ double Simulation::step(double dt_cap) {
     // from U0 with half the dt (what it added to the state is discarded with it).
     if (attempt == kMaxRetries) fail_bad_state("positivity fallback, step retaken 30 times");
     counters_.step_retries += 1;
-    Kokkos::deep_copy(fields_.U, fields_.U0);
+    info_.bound = StepBound::retry;
+    Kokkos::deep_copy(fields_.U, start);
     Counters discard;
     refresh_primitives(t_, discard, 0.0);
     dt *= 0.5;

@@ -55,6 +55,10 @@ const Choices& choices_for(Integrator) {
   static const Choices c{{"euler", int(Integrator::euler)}, {"rk2", int(Integrator::rk2)}};
   return c;
 }
+const Choices& choices_for(Parabolic) {
+  static const Choices c{{"explicit", int(Parabolic::explicit_stages)}, {"rkl2", int(Parabolic::rkl2)}};
+  return c;
+}
 const Choices& choices_for(Limiter) {
   static const Choices c{{"minmod", int(Limiter::minmod)}, {"mc", int(Limiter::mc)}};
   return c;
@@ -210,6 +214,14 @@ const std::vector<KeyDef>& key_table() {
        GH_FIELD(numerics.cfl)},
       {"numerics", "cfl_diffusive", gt(0), le(1), "-",
        "safety factor on the viscous, thermal and cooling limits", GH_FIELD(numerics.cfl_diffusive)},
+      {"numerics", "parabolic", any(), any(), "-",
+       "explicit: stress and heat flux in every stage, dt within their explicit limits; rkl2: RKL2 "
+       "super-time-stepping of them (Strang split) and the exact local collisional cooling, so only "
+       "sound sets dt",
+       GH_FIELD(numerics.parabolic)},
+      {"numerics", "sts_max_stages", ge(2), le(1000), "stages",
+       "rkl2: at most this many stages per half step; dt is shortened so that it suffices",
+       GH_FIELD(numerics.sts_max_stages)},
       {"numerics", "dt_growth", ge(1), le(10), "-", "dt grows by at most this factor per step",
        GH_FIELD(numerics.dt_growth)},
       {"numerics", "dt_min", gt(0), any(), "t0", "the run aborts when dt falls below this",

@@ -7,8 +7,20 @@ struct Limits {
   Array4 W;
   Box box;
   double idx, idy, idz, sum_idx2;
-  bool transport, loss;
+  bool transport, loss, faces;
   Granular g;
+
+  // sum over the active directions of (c(-1/2) + c(+1/2)) / dx_d^2, with c at a face the mean of
+  // its two cells (what the flux kernels use): twice the diagonal of the discrete diffusion
+  // operator, by Gershgorin also a bound on its spectral radius up to a factor 2.
+  KOKKOS_INLINE_FUNCTION double face_sum(int v, int k, int j, int i) const {
+    const double c = W(v, k, j, i);
+    double s = 0.0;
+    if (idx != 0.0) s += (c + 0.5 * (W(v, k, j, i - 1) + W(v, k, j, i + 1))) * idx * idx;
+    if (idy != 0.0) s += (c + 0.5 * (W(v, k, j - 1, i) + W(v, k, j + 1, i))) * idy * idy;
+    if (idz != 0.0) s += (c + 0.5 * (W(v, k - 1, j, i) + W(v, k + 1, j, i))) * idz * idz;
+    return s;
+  }
 
   KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co,
                                          double& rx, double& ry, double& rz) const {
@@ -21,13 +33,18 @@ struct Limits {
     rx = dmax(rx, ax);
     ry = dmax(ry, ay);
     rz = dmax(rz, az);
-    if (transport) {
+    if (transport && faces) {
+      // Forward Euler is stable for dt <= 1 / diagonal: 1/(2 D sum 1/dx^2) on a uniform state.
+      const double dv = (4.0 / 3.0) * face_sum(PMU, k, j, i) + face_sum(PLAM, k, j, i);
+      vis = dmin(vis, n / dv);
+      th = dmin(th, 1.5 * n / face_sum(PKAP, k, j, i));
+    } else if (transport) {
       const double Dv = ((4.0 / 3.0) * W(PMU, k, j, i) + W(PLAM, k, j, i)) / n;
       const double Dt = 2.0 * W(PKAP, k, j, i) / (3.0 * n);
       vis = dmin(vis, 1.0 / (2.0 * Dv * sum_idx2));
       th = dmin(th, 1.0 / (2.0 * Dt * sum_idx2));
     }
-    if (loss) {
+    if (loss && !faces) {
       const double gam = W(PGAM, k, j, i);
       if (gam > 0.0) co = dmin(co, 1.5 * n * T / gam);
     }
@@ -41,11 +58,11 @@ double StepLimits::dt(double cfl, double cfl_diffusive, double positivity_cfl) c
   return dmin(dmin(cfl * acoustic, cfl_diffusive * diff), positivity_cfl * positivity);
 }
 
-StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss) {
+StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss, bool split) {
   const Grid& gr = f.grid;
   const double ix = gr.active(0) ? 1.0 / gr.dx : 0.0, iy = gr.active(1) ? 1.0 / gr.dy : 0.0,
                iz = gr.active(2) ? 1.0 / gr.dz : 0.0;
-  Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, g};
+  Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, g};
   StepLimits s;
   double rx = 0, ry = 0, rz = 0;
   Kokkos::parallel_reduce("step_limits", Policy(0, k.box.size()), k,

@@ -22,6 +22,7 @@ struct ViscousFlux {
   double sink_coeff;  // (1 - e_w^2) / sqrt(2 pi)
   int kbot, ktop;
   Granular g;
+  bool add;  // onto the inviscid flux (unsplit), or the whole flux (parabolic sub-step)
 
   KOKKOS_INLINE_FUNCTION double grad(int v, int k, int j, int i, int t) const {
     // d W(v)/dx_t at the face
@@ -43,6 +44,9 @@ struct ViscousFlux {
       for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, k, j, i, t);
     const double div = du[0][0] + du[1][1] + du[2][2];
     double energy = 0.0;
+    if (!add) {
+      for (int v = 0; v < kNCons; ++v) F(v, k, j, i) = 0.0;
+    }
     for (int m = 0; m < 3; ++m) {
       double tau = mu * (du[D][m] + du[m][D]);
       if (m == D) tau += (lam - (2.0 / 3.0) * mu) * div;
@@ -55,7 +59,10 @@ struct ViscousFlux {
     if (wall) {
       // A wall can only push: the *total* normal momentum flux (the inviscid wall pressure plus
       // the viscous normal stress -(lambda + 4mu/3) du_z/dz) is clipped at >= 0, or a layer
-      // lifting off the plate would be pulled back by its own viscous stress. The wall is at rest,
+      // lifting off the plate would be pulled back by its own viscous stress. In a parabolic
+      // sub-step of the split scheme the viscous part is clipped on its own, so the wall pushes
+      // in each sub-step (slightly stricter than the unsplit rule: the viscous pull can no longer
+      // be offset by the same instant's pressure; docs/numerics.md measures the difference). The wall is at rest,
       // so it does no work whatever force it exerts: no stress-work flux through it (the mirrored
       // ghosts make it zero already; written out so the clip cannot change it).
       F(IMZ, k, j, i) = dmax(F(IMZ, k, j, i), 0.0);
@@ -81,7 +88,7 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
                     gr.active(2) ? 1.0 / gr.dz : 0.0},
                    walls && p.walls.thermal == WallThermal::inelastic,
                    (1.0 - p.walls.e_wall * p.walls.e_wall) / std::sqrt(2.0 * kPi),
-                   walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1, p.granular};
+                   walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1, p.granular, p.add_to_inviscid};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
   for_each_cell(names[D], k.faces, k);
 }

@@ -60,6 +60,8 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME(numerics.collisional_loss);
   GH_SAME_DOUBLE(numerics.cfl);
   GH_SAME_DOUBLE(numerics.cfl_diffusive);
+  GH_SAME(numerics.parabolic);
+  GH_SAME(numerics.sts_max_stages);
   GH_SAME_DOUBLE(numerics.dt_growth);
   GH_SAME_DOUBLE(numerics.dt_min);
   GH_SAME_DOUBLE(numerics.dt_max);
@@ -84,7 +86,7 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
 #undef GH_SAME_DOUBLE
   return d;
 }
-constexpr std::size_t kMembers = 48;
+constexpr std::size_t kMembers = 50;
 
 // A valid config in which every member differs from the default, with values that are hard to
 // print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
@@ -119,6 +121,8 @@ SimConfig every_member_changed() {
   c.numerics.collisional_loss = false;
   c.numerics.cfl = 1.0;
   c.numerics.cfl_diffusive = 0.25;
+  c.numerics.parabolic = Parabolic::explicit_stages;
+  c.numerics.sts_max_stages = 7;
   c.numerics.dt_growth = 10.0;
   c.numerics.dt_min = 1.2345678901234567e-12;
   c.numerics.dt_max = 0.05;

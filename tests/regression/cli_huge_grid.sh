@@ -21,7 +21,7 @@ done
 # against a 2 GB address-space limit (ulimit -v, RLIMIT_AS)
 printf '[grid]\nnx = 5000\nnz = 5000\nLx = 5000\nLz = 5000\n[output]\ndir = "big"\n' > big.toml
 GRANHYDRO_MEMORY_AVAILABLE=1000000000 "$exe" run big.toml > out 2> err; rc=$?
-check "[ $rc -eq 2 ] && grep -q 'needs about 8.* GiB of memory' err && grep -q 'only 954 MiB is available (GRANHYDRO_MEMORY_AVAILABLE)' err" \
+check "[ $rc -eq 2 ] && grep -q 'needs about [0-9.]* GiB of memory' err && grep -q 'only 954 MiB is available (GRANHYDRO_MEMORY_AVAILABLE)' err" \
   "1 GB available: exit code $rc: $(cat err)"
 check "[ ! -e big ]" "1 GB available: wrote the output folder"
 # (AddressSanitizer cannot start under an address-space limit: the debug preset skips these)

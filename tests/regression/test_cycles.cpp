@@ -107,7 +107,7 @@ TEST(Cycles, RestartMidCycleContinuesTheCycleRowsBitForBit) {
   const std::string root = mkdtemp(tmpl);
   ASSERT_EQ(run_column(root + "/a", 50, 3), 0);
   // stopped by a step count (a stop at an end time would land a shortened step there), mid-cycle 1
-  ASSERT_EQ(run_column(root + "/b", 50, 3, "", 2450), 0);  // a multiple of history_steps: no extra row
+  ASSERT_EQ(run_column(root + "/b", 50, 3, "", 400), 0);  // a multiple of history_steps: no extra row
   ASSERT_EQ(run_column(root + "/b", 50, 3, root + "/b/checkpoint.h5", 0), 0);
   EXPECT_EQ(read_all(root + "/a/cycles.csv"), read_all(root + "/b/cycles.csv"));
   EXPECT_EQ(read_all(root + "/a/history.csv"), read_all(root + "/b/history.csv"));

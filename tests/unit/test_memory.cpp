@@ -46,11 +46,16 @@ SimConfig grid_config(int nx, int ny, int nz) {
 TEST(Memory, FieldsBytesIsWhatFieldsAllocates) {
   for (const auto& n : {std::array<int, 3>{1, 1, 64}, std::array<int, 3>{32, 1, 16}, std::array<int, 3>{8, 6, 10}}) {
     const Grid g = Grid::make(n[0], n[1], n[2], n[0], n[1], n[2]);
-    const Fields f(g);
-    double bytes = double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span()) * sizeof(double);
-    for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
-    EXPECT_EQ(Fields::bytes(g), bytes) << n[0] << " x " << n[1] << " x " << n[2];
-    EXPECT_LE(Fields::bytes(g), estimate_memory(grid_config(n[0], n[1], n[2])).total);
+    for (const bool sts : {false, true}) {
+      const Fields f(g, sts);
+      double bytes = double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span()) * sizeof(double);
+      for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
+      bytes += double(f.U_step.span() + f.Y_prev.span() + f.M0.span()) * sizeof(double);
+      EXPECT_EQ(Fields::bytes(g, sts), bytes) << n[0] << " x " << n[1] << " x " << n[2] << " sts " << sts;
+      SimConfig c = grid_config(n[0], n[1], n[2]);
+      c.numerics.parabolic = sts ? Parabolic::rkl2 : Parabolic::explicit_stages;
+      EXPECT_LE(Fields::bytes(g, sts), estimate_memory(c).total);
+    }
   }
 }
 
@@ -62,7 +67,8 @@ TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
   } catch (const ConfigError& e) {
     msg = e.what();
   }
-  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 370 PiB of memory"), std::string::npos)
+  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 476 PiB of memory (solver arrays 370 PiB"),
+            std::string::npos)
       << msg;
   EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;
   EXPECT_NO_THROW(check_memory(grid_config(64, 1, 64)));

@@ -43,4 +43,38 @@ inline double fourier_amplitude(const std::vector<double>& f, double dx, double 
   return 2.0 * s / f.size();
 }
 
+// The shear wave u_y = U sin(kx) in a uniform state at nu, T = 1; returns its decay rate mu k^2/n.
+inline double set_shear_wave(Simulation& sim, double nu, double L, double U) {
+  const Granular g = sim.config().granular;
+  const double k = 2 * kPi / L, n0 = g.number_density(nu);
+  sim.set_state([&](double x, double, double) {
+    PointState s;
+    s.n = n0;
+    s.T = 1.0;
+    s.u[1] = U * std::sin(k * x);
+    return s;
+  });
+  return g.shear_viscosity(n0, 1.0) * k * k / n0;
+}
+
+// The isobaric temperature perturbation T = 1 + eps cos(kx) at nu: the entropy mode, decaying at
+// kappa k^2 / (n c_p). Returns that rate.
+inline double set_heat_mode(Simulation& sim, double nu, double L, double eps) {
+  const Granular g = sim.config().granular;
+  const double k = 2 * kPi / L, n0 = g.number_density(nu), T0 = 1.0;
+  const double chi = g.chi(nu), chi_t = chi + nu * g.dchi_dnu(nu);
+  const double cp = 1.5 + chi * chi / chi_t;
+  const double rate = g.conductivity(n0, T0) * k * k / (n0 * cp);
+  // The eigenmode: isobaric (dp = 0 to first order), with the slow flow that continuity needs as
+  // the density relaxes; without it the start would also launch a sound wave.
+  sim.set_state([&](double x, double, double) {
+    PointState s;
+    s.T = T0 * (1 + eps * std::cos(k * x));
+    s.n = n0 * (1 - chi / chi_t * eps * std::cos(k * x));
+    s.u[0] = -rate * (chi / chi_t) * eps / k * std::sin(k * x);
+    return s;
+  });
+  return rate;
+}
+
 }  // namespace granhydro::test

@@ -13,12 +13,16 @@ namespace {
 constexpr double kNu = 0.1;
 
 // 0D cooling: one cell, no directions active. Fixed dt = dt_max (the CFL limits are far larger).
-double haff_error(Integrator integ, double dt, double t_end, double* max_rel = nullptr) {
+// The order tests integrate the loss inside the RK stages (parabolic = explicit); the split scheme
+// integrates it exactly (test_super_time_step.cpp).
+double haff_error(Integrator integ, double dt, double t_end, double* max_rel = nullptr,
+                  Parabolic parabolic = Parabolic::explicit_stages) {
   SimConfig c = test::periodic_box(1, 1, 1, 1.0, 1.0, 1.0);
   c.granular.e = 0.7;
   c.init.nu0 = kNu;
   c.init.T0 = 1.0;
   c.numerics.integrator = integ;
+  c.numerics.parabolic = parabolic;
   c.numerics.dt_max = dt;
   c.numerics.dt_growth = 10.0;
   Simulation sim(c);
@@ -107,20 +111,11 @@ TEST(SoundSpeed, StandingWaveAtNu03) {
 }
 
 TEST(LinearModes, ShearWaveDecayElastic) {
-  const double L = 32.0, k = 2 * kPi / L, U = 1e-3, nu = 0.2;
+  const double L = 32.0, k = 2 * kPi / L, U = 1e-3;
   SimConfig c = test::periodic_box(64, 1, 1, L, 1.0, 1.0);
-  c.init.nu0 = nu;
+  c.init.nu0 = 0.2;
   Simulation sim(c);
-  const Granular g = c.granular;  // e = 1
-  const double n0 = g.number_density(nu);
-  sim.set_state([&](double x, double, double) {
-    PointState s;
-    s.n = n0;
-    s.T = 1.0;
-    s.u[1] = U * std::sin(k * x);
-    return s;
-  });
-  const double rate = g.shear_viscosity(n0, 1.0) * k * k / n0;
+  const double rate = test::set_shear_wave(sim, 0.2, L, U);
   const double t_end = 0.5 / rate;
   sim.advance_to(t_end);
   const double amp = test::fourier_amplitude(sim.primitive(PVY), L / 64, k, 0.0, false);
@@ -129,25 +124,11 @@ TEST(LinearModes, ShearWaveDecayElastic) {
 }
 
 TEST(LinearModes, HeatModeDecayElastic) {
-  // isobaric temperature perturbation: the entropy mode, decaying at kappa k^2 / (n c_p)
-  const double L = 32.0, k = 2 * kPi / L, eps = 1e-4, nu = 0.2;
+  const double L = 32.0, k = 2 * kPi / L, eps = 1e-4, T0 = 1.0;
   SimConfig c = test::periodic_box(64, 1, 1, L, 1.0, 1.0);
-  c.init.nu0 = nu;
+  c.init.nu0 = 0.2;
   Simulation sim(c);
-  const Granular g = c.granular;
-  const double n0 = g.number_density(nu), T0 = 1.0;
-  const double chi = g.chi(nu), chi_t = chi + nu * g.dchi_dnu(nu);
-  const double cp = 1.5 + chi * chi / chi_t;
-  const double rate = g.conductivity(n0, T0) * k * k / (n0 * cp);
-  // The eigenmode: isobaric (dp = 0 to first order), with the slow flow that continuity needs as
-  // the density relaxes; without it the start would also launch a sound wave.
-  sim.set_state([&](double x, double, double) {
-    PointState s;
-    s.T = T0 * (1 + eps * std::cos(k * x));
-    s.n = n0 * (1 - chi / chi_t * eps * std::cos(k * x));
-    s.u[0] = -rate * (chi / chi_t) * eps / k * std::sin(k * x);
-    return s;
-  });
+  const double rate = test::set_heat_mode(sim, 0.2, L, eps);
   const double t_end = 0.5 / rate;
   sim.advance_to(t_end);
   const double amp = test::fourier_amplitude(sim.primitive(PT), L / 64, k, T0, true);

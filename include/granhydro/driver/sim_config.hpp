@@ -10,6 +10,10 @@
 namespace granhydro {
 
 enum class Integrator { euler, rk2 };       // forward Euler (BD11's first order) or SSP-RK2 (Heun)
+// How the Navier-Stokes stress and heat flux advance: inside every stage of the integrator (dt then
+// obeys their explicit limits), or by RKL2 super-time-stepping, Strang-split around the hyperbolic
+// step (numerics/super_time_step.hpp), with the collisional loss integrated exactly per cell.
+enum class Parabolic { explicit_stages, rkl2 };
 enum class Limiter { minmod, mc };          // slope limiter of the MUSCL reconstruction
 enum class Riemann { hll, rusanov };        // approximate Riemann flux of the inviscid part
 enum class WallSlip { no_slip, free_slip }; // tangential velocity condition at plate and ceiling
@@ -48,13 +52,24 @@ struct NumericsConfig {
   bool collisional_loss = true;  // the gamma sink on/off
   double cfl = 0.4;              // safety factor C on the acoustic limit
   double cfl_diffusive = 0.4;    // safety factor on the viscous, thermal and cooling limits
+  Parabolic parabolic = Parabolic::rkl2;
+  int sts_max_stages = 40;       // RKL2 stages per half step at most; dt is shortened beyond that
   double dt_growth = 1.2;        // dt may grow at most by this factor per step
   double dt_min = 1e-10;         // abort when dt falls below this
   double dt_max = 1.0;           // never step further than this
   // Factor on the positivity limit dt <= 1/sum_d max(|u_d| + c)/dx_d (numerics/positivity). Not a
   // config key: 1 is the guarantee's bound; tests raise it to exercise the step retry.
   double positivity_cfl = 1.0;
+  // RKL2 stages per half step held fixed (0: chosen each step from the limits). Not a config key:
+  // the order tests hold it, because RKL2's error constant depends on s (-1/6 at s = 2, -0.06 at
+  // s = 10), which would otherwise add its own variation to the observed order.
+  int sts_fixed_stages = 0;
 };
+
+// RKL2 needs its own arrays only when there is a parabolic part to step.
+inline bool uses_super_time_stepping(const NumericsConfig& n) {
+  return n.parabolic == Parabolic::rkl2 && n.transport;
+}
 
 struct InitConfig {
   InitProfile profile = InitProfile::hydrostatic;

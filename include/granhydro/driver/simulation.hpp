@@ -41,6 +41,18 @@ struct StepDiagnostics {
   double ma_1pct = 0;        // 1%-of-mass Mach number after the step (when enabled)
 };
 
+// What bound the time step (the smallest of the limits, after the growth cap and dt_max; `output`
+// when the step was shortened to land on an output time, `retry` when it was halved).
+enum class StepBound : int { acoustic = 0, positivity, viscous, thermal, cooling, growth, dt_max, output, retry,
+                             kCount };
+const char* step_bound_name(StepBound b);
+
+// How the last step went.
+struct StepInfo {
+  StepBound bound = StepBound::acoustic;
+  int sts_stages = 0;  // RKL2 stages of the step (both half steps), 0 when explicit
+};
+
 // A primitive state at a point, for tests and custom set-ups: n, velocity, T.
 struct PointState {
   double n = 0, u[3] = {0, 0, 0}, T = 0;
@@ -70,6 +82,8 @@ class Simulation {
   const Counters& counters() const { return counters_; }
   const StepLimits& limits() const { return limits_; }
   const StepDiagnostics& diagnostics() const { return diag_; }
+  const StepInfo& last_step() const { return info_; }
+  bool split() const { return split_; }  // RKL2 super-time-stepping of the parabolic part
   // Evaluate the 1%-mass Mach number after every step (off by default: tests that do not need it).
   void set_per_step_mach(bool on) { per_step_mach_ = on; }
   KernelTimes& kernel_times() { return times_; }
@@ -97,6 +111,16 @@ class Simulation {
   bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally,
                       double& plate, double& ceiling);
   bool try_step(double dt, Counters& tally);
+  // The RK step of everything (explicit) or of the hyperbolic part alone (split).
+  bool hyperbolic_step(double dt, Counters& tally, double& plate, double& ceiling);
+  // The split step (driver/split_step.cpp): C(dt/2) P(dt/2) H(dt) P(dt/2) C(dt/2).
+  bool try_split_step(double dt, Counters& tally);
+  // P over tau by RKL2 from the current state at time t; adds the wall impulses per tau and the
+  // stages used; false when a stage was inadmissible.
+  bool parabolic_substep(double t, double tau, Counters& tally, double& plate, double& ceiling, int& stages);
+  void collisional_cooling_substep(double t, double tau, Counters& tally, bool refresh);
+  // dt from the limits and the caps, and what bound it.
+  double choose_dt(double dt_cap, double& dt_free);
   [[noreturn]] void fail_bad_state(const char* where);
 
   SimConfig cfg_;
@@ -109,6 +133,8 @@ class Simulation {
   StepLimits limits_;
   StepDiagnostics diag_;
   bool per_step_mach_ = false;
+  bool split_ = false;
+  StepInfo info_;
   KernelTimes times_;
 };
 

@@ -25,16 +25,22 @@ struct Fields {
   Array4 W;     // primitives of U, ghosts filled by the boundary conditions
   Array4 F[3];  // face fluxes in x, y, z (only active directions are allocated)
   Array4 flag;  // (1, k, j, i): the positivity-fallback round a cell was flagged in, 0 = none
+  // Super-time-stepping (allocated only with it; numerics/super_time_step.hpp): the state at the
+  // start of the step (where a retaken step restarts), the stage before last Y_{j-2}, and the
+  // parabolic operator of the sub-step's initial state M(Y_0). Y_0 itself is U0.
+  Array4 U_step, Y_prev, M0;
 
   // Bytes the constructor allocates: every View below, ghosts included. The memory check before a
   // run (driver/memory.hpp) uses it, so a View added here must be counted here. In double: exact
   // to 2^53 bytes and never overflows, whatever the extents.
-  static double bytes(const Grid& g) {
+  static double bytes(const Grid& g, bool super_time_stepping = false) {
     const double cells = double(g.NX()) * double(g.NY()) * double(g.NZ());
-    return double(sizeof(double)) * cells * double(2 * int(kNCons) + int(kNPrim) + 1 + int(kNCons) * g.active_dims());
+    const int sts = super_time_stepping ? 3 * int(kNCons) : 0;
+    return double(sizeof(double)) * cells *
+           double(2 * int(kNCons) + int(kNPrim) + 1 + int(kNCons) * g.active_dims() + sts);
   }
 
-  explicit Fields(const Grid& g) : grid(g) {
+  explicit Fields(const Grid& g, bool super_time_stepping = false) : grid(g) {
     const int NX = g.NX(), NY = g.NY(), NZ = g.NZ();
     U = Array4("U", int(kNCons), NZ, NY, NX);
     U0 = Array4("U0", int(kNCons), NZ, NY, NX);
@@ -43,6 +49,11 @@ struct Fields {
     const char* names[3] = {"Fx", "Fy", "Fz"};
     for (int d = 0; d < 3; ++d)
       if (g.active(d)) F[d] = Array4(std::string(names[d]), int(kNCons), NZ, NY, NX);
+    if (super_time_stepping) {
+      U_step = Array4("U_step", int(kNCons), NZ, NY, NX);
+      Y_prev = Array4("Y_prev", int(kNCons), NZ, NY, NX);
+      M0 = Array4("M0", int(kNCons), NZ, NY, NX);
+    }
   }
 };
 

@@ -15,11 +15,15 @@ struct FluxParams {
   WallConfig walls;
   bool z_walls = true;   // plate and ceiling present (false: periodic in z)
   double g_eff = 0.0;    // effective gravity at the stage time (hydrostatic reconstruction in z)
+  // true: the viscous flux is added onto the inviscid one (one unsplit stage); false: it is the
+  // whole flux (a parabolic sub-step of the split scheme), with no mass flux.
+  bool add_to_inviscid = true;
 };
 
 // F[dir] = inviscid flux on every interior face normal to dir.
 void inviscid_flux(const Fields& f, int dir, const FluxParams& p);
-// F[dir] += viscous stress and heat flux on every interior face normal to dir.
+// F[dir] += viscous stress and heat flux on every interior face normal to dir (or = when
+// !p.add_to_inviscid). At a wall face the normal momentum flux is clipped at >= 0 either way.
 void viscous_flux(const Fields& f, int dir, const FluxParams& p);
 
 }  // namespace granhydro

@@ -7,7 +7,7 @@ namespace granhydro {
 
 struct StepLimits {
   double acoustic = 1e300;  // 1 / sum_d (|u_d| + c)/dx_d
-  double viscous = 1e300;   // 1 / (2 D_v sum_d 1/dx_d^2), D_v = (4mu/3 + lambda)/n
+  double viscous = 1e300;   // 1 / (2 D_v sum_d 1/dx_d^2), D_v = (4mu/3 + lambda)/n (split: faces)
   double thermal = 1e300;   // same with D_T = 2 kappa/(3 n)
   double cooling = 1e300;   // (3/2) n T / gamma
   // 1 / sum_d max_cells (|u_d| + c)/dx_d: the first-order fallback is positivity-preserving for
@@ -17,7 +17,10 @@ struct StepLimits {
   double dt(double cfl, double cfl_diffusive, double positivity_cfl = 1.0) const;
 };
 
-// transport/loss off: those limits stay at 1e300.
-StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss);
+// transport/loss off: those limits stay at 1e300. split (RKL2): viscous and thermal are the
+// forward-Euler limits of the discrete operators with their face coefficients (the bound the
+// super-time-step's stage count is taken from, see numerics/super_time_step.hpp), and cooling is
+// not a limit (it is integrated exactly) and stays at 1e300.
+StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss, bool split = false);
 
 }  // namespace granhydro

@@ -1,0 +1,66 @@
+#pragma once
+// RKL2 super-time-stepping of the parabolic terms (Meyer, Balsara & Aslam 2014, J. Comput. Phys.
+// 257, 594: "A stabilized Runge-Kutta-Legendre method for explicit super-time-stepping of parabolic
+// and mixed equations"), and the exact local integration of the collisional loss.
+//
+// The split step (driver/split_step.cpp) is Strang's: C(dt/2) P(dt/2) H(dt) P(dt/2) C(dt/2), with
+// H the hyperbolic SSP-RK2 step (fluxes, gravity, positivity fallback), P the Navier-Stokes stress
+// and heat flux with their work terms and wall conditions, and C the collisional cooling.
+//
+// P over tau is s RKL2 stages, each one evaluation M(Y) = -div F_visc(Y) with the ghosts (walls)
+// refilled for Y. With Y_0 = U:
+//   Y_1 = Y_0 + mu~_1 tau M(Y_0)
+//   Y_j = mu_j Y_{j-1} + nu_j Y_{j-2} + (1 - mu_j - nu_j) Y_0 + mu~_j tau M(Y_{j-1}) + gamma~_j tau M(Y_0)
+// and U(tau) = Y_s. It is second order for any s >= 2 and stable for tau up to (s^2 + s - 2)/4
+// times the forward-Euler limit of M, so the stage count grows only as the square root of the
+// ratio of tau to that limit. Mass is untouched (no mass flux), momentum and energy change only by
+// face fluxes (conservative, like every stage), so n > 0 holds through the stages; a stage that
+// would leave the internal energy <= 0 is not written and reported, and the driver retakes the
+// step with half the dt. Floors raised inside the stages are counted with the weight that carries
+// them into Y_s (rkl2_survival).
+//
+// C: at fixed n and u the loss gives dT/dt = -r T^{3/2}, r = (2/(3n)) gamma(n, 1) (g0 depends on n
+// only), solved exactly: T(tau) = T / (1 + r sqrt(T) tau / 2)^2. Exact, so it is positive for any
+// tau, needs no time-step limit, and keeps Strang's second order; Haff's law is reproduced to
+// round-off.
+#include "granhydro/mesh/fields.hpp"
+
+namespace granhydro {
+
+// Smallest s >= 2 whose stability reach (s^2 + s - 2)/4 covers ratio = tau / dt_euler.
+int rkl2_stages(double ratio);
+// (s^2 + s - 2)/4: tau / dt_euler an s-stage RKL2 step stays stable for.
+double rkl2_reach(int s);
+
+// The coefficients of stage j (1..s) of an s-stage step (mu, nu unused at j = 1).
+struct Rkl2Coefficients {
+  double mu = 0, nu = 0, mu_tilde = 0, gamma_tilde = 0;
+};
+Rkl2Coefficients rkl2_coefficients(int s, int j);
+
+// How much of a change made to Y_j (a floor after stage j; j = 0 is Y_0) survives in Y_s when the
+// operator is left out: the weight a floor's mass and energy enter the accounting with.
+double rkl2_survival(int s, int j);
+
+// A quantity linear in the evaluations M(Y_{j-1}) (the wall impulse per tau), combined as the
+// stages combine them: after the s-th add(), value() is its share of Y_s - Y_0, over tau.
+class Rkl2Combination {
+ public:
+  explicit Rkl2Combination(int s) : s_(s) {}
+  void add(int j, double w);  // w: the quantity from the evaluation of stage j, M(Y_{j-1})
+  double value() const { return last_; }
+
+ private:
+  int s_;
+  double w0_ = 0, last_ = 0, before_last_ = 0;
+};
+
+// Stage j of s over tau: U becomes Y_j from U = Y_{j-1}, U0 = Y_0, Fields::Y_prev = Y_{j-2} and
+// Fields::F (the viscous fluxes of Y_{j-1}); stage 1 also stores M(Y_0) in Fields::M0. Returns the
+// number of cells whose candidate was inadmissible (left unwritten).
+double rkl2_stage(const Fields& f, int s, int j, double tau);
+
+// U -> the exact cooling of every interior cell over tau, from the primitives W of U.
+void collisional_cooling(const Fields& f, double tau);
+
+}  // namespace granhydro

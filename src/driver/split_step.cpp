@@ -1,0 +1,88 @@
+// The split step of RKL2 super-time-stepping (numerics/super_time_step.hpp):
+// C(dt/2) P(dt/2) H(dt) P(dt/2) C(dt/2), symmetric, so second order (Strang).
+#include <cmath>
+
+#include "granhydro/diagnostics/totals.hpp"
+#include "granhydro/driver/simulation.hpp"
+#include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
+
+namespace granhydro {
+
+bool Simulation::try_split_step(double dt, Counters& tally) {
+  const double half = 0.5 * dt;
+  double plate_p = 0, ceiling_p = 0, plate_h = 0, ceiling_h = 0;
+  int stages = 0;
+  collisional_cooling_substep(t_, half, tally, true);
+  if (!parabolic_substep(t_, half, tally, plate_p, ceiling_p, stages)) return false;
+  if (!hyperbolic_step(dt, tally, plate_h, ceiling_h)) return false;
+  refresh_primitives(t_ + dt, tally, 1.0);
+  if (!parabolic_substep(t_ + dt, half, tally, plate_p, ceiling_p, stages)) return false;
+  // The last stage left W fresh; step() refreshes it after the cooling.
+  collisional_cooling_substep(t_ + dt, half, tally, false);
+  // Force = impulse / dt: each parabolic half step covers dt/2 of it.
+  diag_.plate_force = plate_h + 0.5 * plate_p;
+  diag_.ceiling_force = ceiling_h + 0.5 * ceiling_p;
+  info_.sts_stages = stages;
+  return true;
+}
+
+void Simulation::collisional_cooling_substep(double t, double tau, Counters& tally, bool refresh) {
+  if (!cfg_.numerics.collisional_loss) return;
+  {
+    KernelTimes::Scope s(times_, "cooling");
+    collisional_cooling(fields_, tau);
+  }
+  // Cooling keeps T > 0 (it may cross the floor, which is then counted); W must follow U.
+  if (refresh) refresh_primitives(t, tally, 1.0);
+}
+
+bool Simulation::parabolic_substep(double t, double tau, Counters& tally, double& plate, double& ceiling,
+                                   int& stages) {
+  const NumericsConfig& nc = cfg_.numerics;
+  // The stage count from this state's own limit (the second half step starts from the
+  // hyperbolic step's result, which may be stiffer than the state dt was chosen from).
+  StepLimits lim;
+  {
+    KernelTimes::Scope s(times_, "step_limits");
+    lim = step_limits(fields_, cfg_.granular, true, false, true);
+  }
+  const double dt_euler = nc.cfl_diffusive * std::fmin(lim.viscous, lim.thermal);
+  const int s = nc.sts_fixed_stages > 0 ? nc.sts_fixed_stages : rkl2_stages(tau / dt_euler);
+  stages += s;
+  {
+    KernelTimes::Scope sc(times_, "update");
+    Kokkos::deep_copy(fields_.U0, fields_.U);  // Y_0
+  }
+  const double g_eff = plate_.g > 0 ? plate_.g_eff(t) : 0.0;
+  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
+  fp.add_to_inviscid = false;
+  const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);
+  Rkl2Combination plate_sum(s), ceiling_sum(s);
+  for (int j = 1; j <= s; ++j) {
+    for (int d = 0; d < 3; ++d) {
+      if (!fields_.grid.active(d)) continue;
+      KernelTimes::Scope sc(times_, "viscous_flux");
+      viscous_flux(fields_, d, fp);
+    }
+    if (walls) {
+      KernelTimes::Scope sc(times_, "diagnostics");
+      const WallForces w = wall_forces(fields_);
+      plate_sum.add(j, w.plate);
+      ceiling_sum.add(j, w.ceiling);
+    }
+    double flagged;
+    {
+      KernelTimes::Scope sc(times_, "rkl2_stage");
+      flagged = rkl2_stage(fields_, s, j, tau);
+    }
+    if (flagged > 0) return false;
+    // Floors raised in Y_j reach Y_s with the weight the remaining stages give Y_j.
+    refresh_primitives(t, tally, rkl2_survival(s, j));
+  }
+  plate += plate_sum.value();
+  ceiling += ceiling_sum.value();
+  return true;
+}
+
+}  // namespace granhydro

@@ -1,0 +1,132 @@
+#include "granhydro/numerics/super_time_step.hpp"
+
+#include <cmath>
+
+#include "granhydro/mesh/loops.hpp"
+#include "granhydro/numerics/positivity.hpp"
+
+namespace granhydro {
+
+int rkl2_stages(double ratio) {
+  // (s^2 + s - 2)/4 >= ratio  <=>  s >= sqrt(9/4 + 4 ratio) - 1/2
+  int s = int(std::ceil(std::sqrt(2.25 + 4.0 * std::fmax(ratio, 0.0)) - 0.5 - 1e-12));
+  if (s < 2) s = 2;
+  while (rkl2_reach(s) < ratio) ++s;  // round-off in the square root
+  return s;
+}
+
+double rkl2_reach(int s) { return 0.25 * (double(s) * s + s - 2.0); }
+
+namespace {
+// b_j = (j^2 + j - 2) / (2 j (j + 1)) for j >= 2, b_0 = b_1 = 1/3 (Meyer et al. 2014, eq. 16).
+double b(int j) { return j < 2 ? 1.0 / 3.0 : (double(j) * j + j - 2.0) / (2.0 * j * (j + 1.0)); }
+}  // namespace
+
+Rkl2Coefficients rkl2_coefficients(int s, int j) {
+  const double w1 = 4.0 / (double(s) * s + s - 2.0);
+  Rkl2Coefficients c;
+  if (j == 1) {
+    c.mu_tilde = b(1) * w1;
+    return c;
+  }
+  c.mu = (2.0 * j - 1.0) / j * b(j) / b(j - 1);
+  c.nu = -(j - 1.0) / j * b(j) / b(j - 2);
+  c.mu_tilde = c.mu * w1;
+  c.gamma_tilde = -(1.0 - b(j - 1)) * c.mu_tilde;  // -a_{j-1} mu~_j, a_j = 1 - b_j
+  return c;
+}
+
+double rkl2_survival(int s, int j) {
+  if (j == 0) return 1.0;  // Y_0 enters every stage with total weight 1
+  double before = 0.0, last = 1.0;  // the change in Y_{j-1} and Y_j
+  for (int k = j + 1; k <= s; ++k) {
+    const Rkl2Coefficients c = rkl2_coefficients(s, k);
+    const double next = c.mu * last + c.nu * before;
+    before = last;
+    last = next;
+  }
+  return last;
+}
+
+void Rkl2Combination::add(int j, double w) {
+  const Rkl2Coefficients c = rkl2_coefficients(s_, j);
+  if (j == 1) {
+    w0_ = w;
+    before_last_ = 0.0;
+    last_ = c.mu_tilde * w;
+    return;
+  }
+  const double next = c.mu * last_ + c.nu * before_last_ + c.mu_tilde * w + c.gamma_tilde * w0_;
+  before_last_ = last_;
+  last_ = next;
+}
+
+namespace {
+
+struct Rkl2Stage {
+  Array4 U, Y0, Yp, M0, Fx, Fy, Fz;
+  double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
+  double tau, mu, nu, mu_tilde, gamma_tilde;
+  bool first;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& flagged) const {
+    // M(Y_{j-1}) = -div F; no mass flux in the parabolic part
+    double m[kNCons] = {0, 0, 0, 0, 0};
+    for (int v = IMX; v < kNCons; ++v) {
+      double d = 0.0;
+      if (idx != 0.0) d += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * idx;
+      if (idy != 0.0) d += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * idy;
+      if (idz != 0.0) d += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * idz;
+      m[v] = -d;
+    }
+    double y[kNCons];
+    y[IDN] = U(IDN, k, j, i);
+    if (first) {
+      for (int v = IMX; v < kNCons; ++v) y[v] = U(v, k, j, i) + mu_tilde * tau * m[v];
+    } else {
+      for (int v = IMX; v < kNCons; ++v)
+        y[v] = mu * U(v, k, j, i) + nu * Yp(v, k, j, i) + (1.0 - mu - nu) * Y0(v, k, j, i) +
+               tau * (mu_tilde * m[v] + gamma_tilde * M0(v, k, j, i));
+    }
+    const bool ok = admissible(y);
+    for (int v = 0; v < kNCons; ++v) {
+      if (first) M0(v, k, j, i) = m[v];
+      Yp(v, k, j, i) = U(v, k, j, i);
+      if (ok) U(v, k, j, i) = y[v];
+    }
+    flagged += ok ? 0.0 : 1.0;
+  }
+};
+
+struct Cooling {
+  Array4 U, W;
+  double tau;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
+    // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T)
+    const double n = W(PN, k, j, i), T = W(PT, k, j, i), gam = W(PGAM, k, j, i);
+    if (!(T > 0.0) || !(gam > 0.0)) return;
+    const double s = 1.0 + gam * tau / (3.0 * n * T);
+    const double mx = U(IMX, k, j, i), my = U(IMY, k, j, i), mz = U(IMZ, k, j, i);
+    const double ekin = 0.5 * (mx * mx + my * my + mz * mz) / U(IDN, k, j, i);
+    U(IEN, k, j, i) = ekin + 1.5 * n * T / (s * s);
+  }
+};
+
+}  // namespace
+
+double rkl2_stage(const Fields& f, int s, int j, double tau) {
+  const Grid& gr = f.grid;
+  const Rkl2Coefficients c = rkl2_coefficients(s, j);
+  Rkl2Stage k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2],
+              gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
+              gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde, j == 1};
+  return sum_each_cell("rkl2_stage", gr.interior(), k);
+}
+
+void collisional_cooling(const Fields& f, double tau) {
+  Cooling k{f.U, f.W, tau};
+  for_each_cell("collisional_cooling", f.grid.interior(), k);
+}
+
+}  // namespace granhydro
