@@ -29,6 +29,7 @@ granhydro_add_tests(unit_tests unit 120
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/io/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tests.cmake)
 
 granhydro_add_tests(verification_tests verification 600
   verification/test_conservation.cpp
