@@ -110,7 +110,7 @@ def tables(rows, contexts, device=None, targets=None, run_log=None):
     ctx = next((c for c in contexts if "granhydro_exec_space" in c), contexts[0] if contexts else {})
     out = ["# granhydro benchmark tables" + (f": {device}" if device else ""), ""]
     facts = [f"{k}: {ctx[k]}" for k in ("date", "host_name", "granhydro_version", "granhydro_exec_space",
-                                        "num_cpus", "library_build_type") if k in ctx]
+                                        "num_cpus") if k in ctx]
     if facts:
         out += ["; ".join(facts), ""]
 
