@@ -92,7 +92,7 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
       report(st, s.grid().cells(), bytes_per_cell);
     })->UseRealTime()->Unit(benchmark::kMicrosecond);
   };
-  kernel("BM_Primitives", 8.0 * (kNCons + kNPrim),
+  kernel("BM_Primitives", 8.0 * (int(kNCons) + int(kNPrim)),
          [](Simulation& s) { compute_primitives(s.fields(), s.config().granular, s.config().floors); });
   const char* inviscid[3] = {"BM_InviscidFlux_x", "BM_InviscidFlux_y", "BM_InviscidFlux_z"};
   const char* viscous[3] = {"BM_ViscousFlux_x", "BM_ViscousFlux_y", "BM_ViscousFlux_z"};

@@ -383,7 +383,7 @@ report() {
   cp -r "$src"/. "$dest"/ && chmod -R u+w "$dest"
   [ ! -f "$dest/gpu-check.tar.gz" ] || tar xzf "$dest/gpu-check.tar.gz" -C "$dest"
   export GC_DIR=$dest GC_HERE=$here GC_PRESET=$preset
-  export GC_SCRATCH=${GPU_CHECK_SCRATCH:-$dest/no-snapshots}
+  export GC_SCRATCH=${GPU_CHECK_SCRATCH:-$dest/scratch}
   phase_table; phase_figures
   log "report in $dest"
 }
