@@ -31,6 +31,9 @@ extern "C" void on_signal(int s) { g_signal = s; }
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The checkpoint key of a cycle's step count bound by b.
+std::string bound_key(StepBound b) { return std::string("cycle_bound_") + step_bound_name(b); }
+
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--:--";
   const long v = long(s + 0.5);
@@ -75,10 +78,13 @@ class Runner {
       // a checkpoint without the key (older) gets the weight of its own state
       const double w = s.count("layer_weight") ? get("layer_weight") : sim_.totals().mass * cfg_.drive.g;
       stats_ = CycleStats(period_, w);
-      stats_.restore({get("cycle_index"), get("cycle_steps"), get("cycle_dt_sum"), get("cycle_ma_max"),
-                      get("cycle_plate_force_max"), get("cycle_takeoff"), get("cycle_landing"),
-                      get("cycle_fallback_start"), get("cycle_contact"), get("cycle_contact_known")},
-                     c.fallback_cells);
+      CycleStats::State cs{get("cycle_index"), get("cycle_steps"), get("cycle_dt_sum"), get("cycle_ma_max"),
+                           get("cycle_plate_force_max"), get("cycle_takeoff"), get("cycle_landing"),
+                           get("cycle_fallback_start"), get("cycle_contact"), get("cycle_contact_known")};
+      cs.sts_stages = get("cycle_sts_stages");
+      for (int b = 0; b < kStepBounds; ++b)
+        cs.bound_steps[b] = get(bound_key(StepBound(b)).c_str());
+      stats_.restore(cs, c.fallback_cells);
     } else {
       stats_ = CycleStats(period_, sim_.totals().mass * cfg_.drive.g);
     }
@@ -120,8 +126,9 @@ class Runner {
       sim_.step_towards(target);
       const double t = sim_.time();
       ma_since_history_ = std::fmax(ma_since_history_, sim_.diagnostics().ma_1pct);
+      run_steps_.add(sim_.last_dt_taken(), sim_.last_step().sts_stages, sim_.last_step().bound);
       if (cycles_ && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics().ma_1pct, sim_.diagnostics().plate_force,
-                                sim_.counters().fallback_cells))
+                                sim_.counters().fallback_cells, sim_.last_step().sts_stages, sim_.last_step().bound))
         cycles_->write(stats_.done());
       // an event that coincides with the end time (up to round-off) still happens
       const double tol = 1e-9 * std::fmax(period_, 1.0);
@@ -208,6 +215,7 @@ class Runner {
     std::printf("  floor energy added %.4g; positivity fallback: %.0f first-order cell updates, %.0f steps retaken "
                 "with half the dt\n",
                 c.energy_added, c.fallback_cells, c.step_retries);
+    std::printf("  %s\n", run_steps_.text().c_str());
     double total = 0;
     for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
     std::printf("  %-20s %10s %7s\n", "kernel", "seconds", "share");
@@ -286,6 +294,8 @@ class Runner {
         {"cycle_fallback_start", cs.fallback_start}, {"cycle_contact", cs.contact},
         {"cycle_contact_known", cs.contact_known}};
     for (const auto& kv : cycle_scalars) s.scalars[kv.first] = kv.second;
+    s.scalars["cycle_sts_stages"] = cs.sts_stages;
+    for (int b = 0; b < kStepBounds; ++b) s.scalars[bound_key(StepBound(b))] = cs.bound_steps[b];
     s.config = to_toml(cfg_);
     s.version = version_string();
     write_checkpoint(dir_ + "/checkpoint.h5", s);
@@ -302,6 +312,7 @@ class Runner {
   std::unique_ptr<HistoryWriter> history_;
   std::unique_ptr<CycleLog> cycles_;
   CycleStats stats_;
+  StepTally run_steps_;  // the steps of this process, for the summary
   double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
   std::string ckpt_path_;  // the last checkpoint written, empty before the first
 };

@@ -11,13 +11,6 @@
 
 namespace granhydro {
 
-const char* step_bound_name(StepBound b) {
-  static const char* names[] = {"acoustic", "positivity", "viscous", "thermal", "cooling",
-                                "growth", "dt_max", "output", "retry"};
-  const int i = int(b);
-  return i >= 0 && i < int(StepBound::kCount) ? names[i] : "?";
-}
-
 namespace {
 using HostArray = Kokkos::View<double****, Kokkos::LayoutRight, Kokkos::HostSpace>;
 }

@@ -14,10 +14,10 @@ bool Simulation::try_split_step(double dt, Counters& tally) {
   double plate_p = 0, ceiling_p = 0, plate_h = 0, ceiling_h = 0;
   int stages = 0;
   collisional_cooling_substep(t_, half, tally, true);
-  if (!parabolic_substep(t_, half, tally, plate_p, ceiling_p, stages)) return false;
+  if (!parabolic_substep(t_, half, true, tally, plate_p, ceiling_p, stages)) return false;
   if (!hyperbolic_step(dt, tally, plate_h, ceiling_h)) return false;
   refresh_primitives(t_ + dt, tally, 1.0);
-  if (!parabolic_substep(t_ + dt, half, tally, plate_p, ceiling_p, stages)) return false;
+  if (!parabolic_substep(t_ + dt, half, false, tally, plate_p, ceiling_p, stages)) return false;
   // The last stage left W fresh; step() refreshes it after the cooling.
   collisional_cooling_substep(t_ + dt, half, tally, false);
   // Force = impulse / dt: each parabolic half step covers dt/2 of it.
@@ -37,13 +37,15 @@ void Simulation::collisional_cooling_substep(double t, double tau, Counters& tal
   if (refresh) refresh_primitives(t, tally, 1.0);
 }
 
-bool Simulation::parabolic_substep(double t, double tau, Counters& tally, double& plate, double& ceiling,
-                                   int& stages) {
+bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counters& tally, double& plate,
+                                   double& ceiling, int& stages) {
   const NumericsConfig& nc = cfg_.numerics;
   // The stage count from this state's own limit (the second half step starts from the
-  // hyperbolic step's result, which may be stiffer than the state dt was chosen from).
-  StepLimits lim;
-  {
+  // hyperbolic step's result, which may be stiffer than the state dt was chosen from). The first
+  // half step starts from the state dt was chosen from, cooled: its limits (from the hotter state)
+  // are the safer ones.
+  StepLimits lim = limits_;
+  if (!first_half) {
     KernelTimes::Scope s(times_, "step_limits");
     lim = step_limits(fields_, cfg_.granular, true, false, true);
   }
@@ -60,6 +62,10 @@ bool Simulation::parabolic_substep(double t, double tau, Counters& tally, double
   const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);
   Rkl2Combination plate_sum(s), ceiling_sum(s);
   for (int j = 1; j <= s; ++j) {
+    if (walls) {
+      KernelTimes::Scope sc(times_, "viscous_flux");
+      inviscid_wall_flux(fields_, fp);
+    }
     for (int d = 0; d < 3; ++d) {
       if (!fields_.grid.active(d)) continue;
       KernelTimes::Scope sc(times_, "viscous_flux");
@@ -71,14 +77,16 @@ bool Simulation::parabolic_substep(double t, double tau, Counters& tally, double
       plate_sum.add(j, w.plate);
       ceiling_sum.add(j, w.ceiling);
     }
-    double flagged;
+    Rkl2StageReport r;
     {
       KernelTimes::Scope sc(times_, "rkl2_stage");
-      flagged = rkl2_stage(fields_, s, j, tau);
+      r = rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor);
     }
-    if (flagged > 0) return false;
-    // Floors raised in Y_j reach Y_s with the weight the remaining stages give Y_j.
-    refresh_primitives(t, tally, rkl2_survival(s, j));
+    if (r.inadmissible > 0) return false;
+    // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.
+    tally.T_floor_cells += r.T_floor_cells;
+    tally.energy_added += rkl2_survival(s, j) * r.energy_added;
+    fill_ghosts(t);
   }
   plate += plate_sum.value();
   ceiling += ceiling_sum.value();

@@ -15,7 +15,7 @@ namespace {
 constexpr const char* kHeader =
     "step,time,cycle,dt,mass,momentum_x,momentum_y,momentum_z,energy,kinetic,ma_1pct,ma_max_1pct,"
     "plate_force,nu_floor_cells,floor_mass_added,floor_energy_added,T_floor_cells,cap_cells,fallback_cells,"
-    "step_retries\n";
+    "step_retries,sts_stages,dt_bound\n";
 
 [[noreturn]] void fail(const std::string& path, const char* what) {
   throw IoError("history file " + path + ": " + what + ": " + std::strerror(errno));
@@ -51,11 +51,12 @@ void HistoryWriter::write(Simulation& sim, double ma_max) {
   const double ma = sim.mass_fraction_max(CellQuantity::mach);
   if (std::fprintf(f_,
                    "%ld,%.17g,%.9g,%.9g,%.17g,%.9g,%.9g,%.9g,%.17g,%.9g,%.6g,%.6g,%.9g,%.0f,%.9g,%.9g,%.0f,%.0f,%.0f,"
-                   "%.0f\n",
+                   "%.0f,%d,%s\n",
                    sim.steps(), sim.time(), sim.plate().cycles(sim.time()), sim.last_dt(), t.mass, t.momentum[0],
                    t.momentum[1], t.momentum[2], t.energy, t.kinetic, ma, std::fmax(ma, ma_max),
                    sim.diagnostics().plate_force, c.nu_floor_cells, c.mass_added, c.energy_added, c.T_floor_cells,
-                   c.cap_cells, c.fallback_cells, c.step_retries) < 0 ||
+                   c.cap_cells, c.fallback_cells, c.step_retries, sim.last_step().sts_stages,
+                   step_bound_name(sim.last_step().bound)) < 0 ||
       std::fflush(f_) != 0)
     fail(path_, "write failed");
 }

@@ -157,7 +157,24 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
   for_each_cell(names[D], k.faces, k);
 }
 
+// The z faces of the plate and the ceiling only: two layers of faces.
+void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
+  const Grid& gr = f.grid;
+  InviscidFlux<2> k{f.W, f.F[2], gr.faces(2), p.granular, p.limiter, p.riemann, p.g_eff * gr.dz, gr.gz,
+                    gr.gz + gr.nz};
+  for (const int kf : {gr.gz, gr.gz + gr.nz}) {
+    Box b = gr.faces(2);
+    b.k0 = kf;
+    b.nk = 1;
+    for_each_cell("inviscid_wall_flux", b, k);
+  }
+}
+
 }  // namespace
+
+void inviscid_wall_flux(const Fields& f, const FluxParams& p) {
+  if (p.z_walls && f.grid.active(2)) launch_inviscid_walls(f, p);
+}
 
 void inviscid_flux(const Fields& f, int dir, const FluxParams& p) {
   if (dir == 0) launch_inviscid<0>(f, p);

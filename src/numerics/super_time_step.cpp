@@ -64,12 +64,25 @@ void Rkl2Combination::add(int j, double w) {
 namespace {
 
 struct Rkl2Stage {
-  Array4 U, Y0, Yp, M0, Fx, Fy, Fz;
+  Array4 U, Y0, Yp, M0, Fx, Fy, Fz, W;
+  Box box;
   double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
   double tau, mu, nu, mu_tilde, gamma_tilde;
   bool first;
+  double T_floor, vol;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& flagged) const {
+  // One (k, j) row: i runs contiguously (as mesh/loops.hpp's host row loop).
+  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& flagged, double& T_cells, double& energy) const {
+    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, flagged, T_cells, energy);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, double& flagged, double& T_cells, double& energy) const {
+    int k, j, i;
+    box.index(idx, k, j, i);
+    cell(k, j, i, flagged, T_cells, energy);
+  }
+
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
     // M(Y_{j-1}) = -div F; no mass flux in the parabolic part
     double m[kNCons] = {0, 0, 0, 0, 0};
     for (int v = IMX; v < kNCons; ++v) {
@@ -92,9 +105,35 @@ struct Rkl2Stage {
     for (int v = 0; v < kNCons; ++v) {
       if (first) M0(v, k, j, i) = m[v];
       Yp(v, k, j, i) = U(v, k, j, i);
-      if (ok) U(v, k, j, i) = y[v];
     }
-    flagged += ok ? 0.0 : 1.0;
+    if (!ok) {
+      flagged += 1.0;
+      return;
+    }
+    // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too, and at fixed
+    // n p is proportional to T, c, mu, lambda, kappa to sqrt(T), gamma to T^{3/2}.
+    const double n = y[IDN], ux = y[IMX] / n, uy = y[IMY] / n, uz = y[IMZ] / n;
+    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
+    double T = (y[IEN] - ekin) / (1.5 * n);
+    if (!(T >= T_floor)) {
+      T_cells += 1.0;
+      const double E = ekin + 1.5 * n * T_floor;
+      energy += (E - y[IEN]) * vol;
+      y[IEN] = E;
+      T = T_floor;
+    }
+    for (int v = 0; v < kNCons; ++v) U(v, k, j, i) = y[v];
+    const double ratio = T / W(PT, k, j, i), root = kmath::sqrt(ratio);
+    W(PVX, k, j, i) = ux;
+    W(PVY, k, j, i) = uy;
+    W(PVZ, k, j, i) = uz;
+    W(PT, k, j, i) = T;
+    W(PP, k, j, i) *= ratio;
+    W(PC, k, j, i) *= root;
+    W(PMU, k, j, i) *= root;
+    W(PLAM, k, j, i) *= root;
+    W(PKAP, k, j, i) *= root;
+    W(PGAM, k, j, i) *= ratio * root;
   }
 };
 
@@ -115,13 +154,23 @@ struct Cooling {
 
 }  // namespace
 
-double rkl2_stage(const Fields& f, int s, int j, double tau) {
+Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor) {
   const Grid& gr = f.grid;
   const Rkl2Coefficients c = rkl2_coefficients(s, j);
-  Rkl2Stage k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2],
+  const Box box = gr.interior();
+  Rkl2Stage k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W, box,
               gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-              gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde, j == 1};
-  return sum_each_cell("rkl2_stage", gr.interior(), k);
+              gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde, j == 1,
+              T_floor, gr.cell_volume()};
+  Rkl2StageReport r;
+  // the walk of mesh/loops.hpp (rows on the host, one index per cell on a device), with three sums
+  if constexpr (kHostLoops)
+    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), k,
+                            r.inadmissible, r.T_floor_cells, r.energy_added);
+  else
+    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), k,
+                            r.inadmissible, r.T_floor_cells, r.energy_added);
+  return r;
 }
 
 void collisional_cooling(const Fields& f, double tau) {

@@ -44,6 +44,10 @@ struct ViscousFlux {
       for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, k, j, i, t);
     const double div = du[0][0] + du[1][1] + du[2][2];
     double energy = 0.0;
+    const bool wall = D == 2 && (k == kbot || k == ktop);
+    // A parabolic sub-step finds the inviscid wall flux of its state at the wall faces
+    // (inviscid_wall_flux): the bound of the wall rule below. Everything else starts from zero.
+    const double inviscid_wall = !add && wall ? F(IMZ, k, j, i) : 0.0;
     if (!add) {
       for (int v = 0; v < kNCons; ++v) F(v, k, j, i) = 0.0;
     }
@@ -55,17 +59,15 @@ struct ViscousFlux {
       energy -= tau * u_face;
     }
     double q = -kap * grad(PT, k, j, i, D);
-    const bool wall = D == 2 && (k == kbot || k == ktop);
     if (wall) {
       // A wall can only push: the *total* normal momentum flux (the inviscid wall pressure plus
       // the viscous normal stress -(lambda + 4mu/3) du_z/dz) is clipped at >= 0, or a layer
-      // lifting off the plate would be pulled back by its own viscous stress. In a parabolic
-      // sub-step of the split scheme the viscous part is clipped on its own, so the wall pushes
-      // in each sub-step (slightly stricter than the unsplit rule: the viscous pull can no longer
-      // be offset by the same instant's pressure; docs/numerics.md measures the difference). The wall is at rest,
-      // so it does no work whatever force it exerts: no stress-work flux through it (the mirrored
-      // ghosts make it zero already; written out so the clip cannot change it).
-      F(IMZ, k, j, i) = dmax(F(IMZ, k, j, i), 0.0);
+      // lifting off the plate would be pulled back by its own viscous stress. A parabolic sub-step
+      // owns only the viscous part: it gets max(inviscid + viscous, 0) - inviscid, the same rule
+      // on its own state (the viscous pull may cancel the pressure, never exceed it). The wall is
+      // at rest, so it does no work whatever force it exerts: no stress-work flux through it (the
+      // mirrored ghosts make it zero already; written out so the clip cannot change it).
+      F(IMZ, k, j, i) = dmax(inviscid_wall + F(IMZ, k, j, i), 0.0) - inviscid_wall;
       energy = 0.0;
     }
     if (D == 2 && sink && wall) {

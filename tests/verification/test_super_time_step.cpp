@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "granhydro/diagnostics/cycle_stats.hpp"
 
 #include "problems.hpp"
 
@@ -153,4 +157,52 @@ TEST(SuperTimeStep, ColdDenseCellStaysPositiveAtAStepFarBeyondItsCoolingTime) {
     EXPECT_LT(std::fabs(T / haff(g, nu, sim.time()) - 1), 1e-12);
   }
   EXPECT_EQ(sim.counters().T_floor_cells, 0.0);
+}
+
+namespace {
+
+// Cycle rows of the shaken column (configs/verification/shaken_column.toml, Delta z = sigma/2),
+// with the 1%-mass Ma of every step.
+std::vector<CycleRow> column_cycles(Parabolic parabolic, double cfl, int cycles) {
+  SimConfig c = test::verification_config("shaken_column.toml");
+  c.numerics.parabolic = parabolic;
+  c.numerics.cfl = cfl;
+  Simulation sim(c);
+  sim.set_per_step_mach(true);
+  const double P = sim.plate().period();
+  CycleStats stats(P, sim.totals().mass * c.drive.g);
+  std::vector<CycleRow> rows;
+  while (sim.time() < cycles * P * (1 - 1e-12)) {
+    sim.step_towards(cycles * P);
+    if (stats.add(sim.time(), sim.last_dt_taken(), sim.diagnostics().ma_1pct, sim.diagnostics().plate_force,
+                  sim.counters().fallback_cells))
+      rows.push_back(stats.done());
+  }
+  return rows;
+}
+
+// A landing at the very end of a cycle shows as ft ~ 0 of the next row: read it as ~1.
+double landing(const CycleRow& r) { return r.landing_phase < 0.5 ? r.landing_phase + 1.0 : r.landing_phase; }
+
+}  // namespace
+
+TEST(SuperTimeStep, ShakenColumnAgreesWithTheExplicitScheme) {
+  // Measured over cycles 6-11 (docs/numerics.md): take-off 0.3870 vs 0.3871, Ma_max 16.61 vs 16.65
+  // at cfl 0.1; at the default 0.4 Ma_max is 16.94 (+2%): the hyperbolic RK2's own time error, the
+  // explicit run's dt being ~20x smaller. With the parabolic part clipped at the wall on its own
+  // (no offset by the wall pressure) take-off moves to 0.402 (+4%) and this test fails.
+  const int cycles = 8;
+  const std::vector<CycleRow> ex = column_cycles(Parabolic::explicit_stages, 0.4, cycles);
+  const std::vector<CycleRow> sts = column_cycles(Parabolic::rkl2, 0.2, cycles);
+  ASSERT_EQ(ex.size(), size_t(cycles));
+  ASSERT_EQ(sts.size(), size_t(cycles));
+  for (int c = 6; c < cycles; ++c) {
+    std::printf("cycle %d: take-off %.4f vs %.4f, landing %.4f vs %.4f, Ma_max %.3f vs %.3f, steps %ld vs %ld\n", c,
+                ex[c].takeoff_phase, sts[c].takeoff_phase, landing(ex[c]), landing(sts[c]), ex[c].ma_max,
+                sts[c].ma_max, ex[c].steps, sts[c].steps);
+    EXPECT_NEAR(sts[c].takeoff_phase, ex[c].takeoff_phase, 0.02 * ex[c].takeoff_phase) << c;
+    EXPECT_NEAR(landing(sts[c]), landing(ex[c]), 0.02 * landing(ex[c])) << c;
+    EXPECT_NEAR(sts[c].ma_max, ex[c].ma_max, 0.02 * ex[c].ma_max) << c;
+    EXPECT_LT(sts[c].steps * 5, ex[c].steps);  // the point: far fewer steps
+  }
 }

@@ -26,12 +26,18 @@ SimConfig column(int nz, double Lz) {
 // is still on it, it must never pull (before the fix the viscous normal stress pulled with up to
 // ~18% of the layer's weight during take-off), and once the layer is off the plate feels only the
 // dilute gas below it.
-TEST(Walls, DepartingLayerIsNeverPulledAndFeelsNoForceInFlight) {
+namespace {
+
+// The plate force over a departing layer's take-off and flight, in units of its weight: the
+// smallest of a step, and the largest in flight.
+void departing_layer_forces(Parabolic parabolic, double& f_min, double& f_flight) {
   SimConfig c = column(160, 80.0);
   c.drive.Gamma = 3.0;
+  c.numerics.parabolic = parabolic;
   Simulation sim(c);
   const double P = sim.plate().period(), weight = sim.totals().mass;  // g = 1
-  double f_min = 1e300, f_flight = 0;
+  f_min = 1e300;
+  f_flight = 0;
   while (sim.time() < 0.6 * P) {
     sim.step();
     const double f = sim.diagnostics().plate_force / weight, ft = sim.time() / P;
@@ -39,7 +45,25 @@ TEST(Walls, DepartingLayerIsNeverPulledAndFeelsNoForceInFlight) {
     if (ft > 0.45) f_flight = std::fmax(f_flight, std::fabs(f));
   }
   std::printf("plate force / weight: min %.3g, largest in flight (ft 0.45-0.6) %.3g\n", f_min, f_flight);
+}
+
+}  // namespace
+
+TEST(Walls, DepartingLayerIsNeverPulledAndFeelsNoForceInFlight) {
+  double f_min, f_flight;
+  departing_layer_forces(Parabolic::explicit_stages, f_min, f_flight);
   EXPECT_GE(f_min, 0.0) << "the plate pulled on the layer";
+  EXPECT_LT(f_flight, 1e-3) << "the layer in flight still feels the plate";
+}
+
+TEST(Walls, DepartingLayerIsNotPulledWithSuperTimeStepping) {
+  // Split, every stage obeys the rule on its own state (the viscous pull may cancel that state's
+  // wall pressure, never exceed it), but the hyperbolic and parabolic parts see the wall at
+  // slightly different states, so a step's net force can dip below zero by that lag: measured
+  // -0.5% of the weight here. Without the rule in the parabolic stages it is -23%.
+  double f_min, f_flight;
+  departing_layer_forces(Parabolic::rkl2, f_min, f_flight);
+  EXPECT_GE(f_min, -0.01) << "the plate pulled on the layer";
   EXPECT_LT(f_flight, 1e-3) << "the layer in flight still feels the plate";
 }
 

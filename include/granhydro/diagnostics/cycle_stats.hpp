@@ -1,8 +1,11 @@
 #pragma once
 // Per-cycle statistics of a driven run, accumulated from every step (host, plain numbers): the
 // steps and mean dt, the 1%-mass Mach number's maximum over every step of the cycle (BD11's
-// Ma_max, not a sample at history lines), the plate force and the take-off and landing phases.
+// Ma_max, not a sample at history lines), the plate force and the take-off and landing phases,
+// the RKL2 stages, and which limit bound the steps.
 #include <cmath>
+
+#include "granhydro/diagnostics/step_bound.hpp"
 
 namespace granhydro {
 
@@ -15,6 +18,8 @@ struct CycleRow {
   double takeoff_phase = -1;  // ft of the first contact -> flight transition in the cycle, -1 none
   double landing_phase = -1;  // ft of the first flight -> contact transition in the cycle, -1 none
   double fallback_cells = 0;  // positivity-fallback cell updates during the cycle
+  double sts_stages = 0;      // RKL2 stages summed over the steps (mean = sts_stages / steps)
+  double bound_steps[kStepBounds] = {};  // steps each limit bound (StepBound order)
 };
 
 // In contact while the plate pushes with more than this fraction of the layer's weight m g: the
@@ -27,9 +32,10 @@ class CycleStats {
   CycleStats(double period, double weight) : period_(period), weight_(weight) {}
 
   // After every step: the time it ended at, its dt, the 1%-mass Ma after it, the plate force over
-  // it, and the run's running fallback count. Returns true when the step completed a cycle; the
-  // completed row is then in `done()`.
-  bool add(double t, double dt, double ma, double plate_force, double fallback_total) {
+  // it, the run's running fallback count, its RKL2 stages and what bound it. Returns true when the
+  // step completed a cycle; the completed row is then in `done()`.
+  bool add(double t, double dt, double ma, double plate_force, double fallback_total, int stages = 0,
+           StepBound bound = StepBound::acoustic) {
     bool completed = false;
     const double c = t / period_;
     const long idx = long(std::floor(c - 1e-9));  // a step ending on a boundary belongs to the cycle it closes
@@ -52,6 +58,8 @@ class CycleStats {
     row_.dt_sum += dt;
     row_.ma_max = std::fmax(row_.ma_max, ma);
     row_.plate_force_max = std::fmax(row_.plate_force_max, f);
+    row_.sts_stages += stages;
+    if (int(bound) >= 0 && int(bound) < kStepBounds) row_.bound_steps[int(bound)] += 1;
     fallback_prev_ = fallback_total;
     if (c >= double(row_.cycle + 1) - 1e-9) {  // landed on the cycle's end: close it now
       completed = close(fallback_total);
@@ -68,11 +76,16 @@ class CycleStats {
   // For checkpoints: the state of the cycle in progress, as numbers, and back.
   struct State {
     double cycle, steps, dt_sum, ma_max, plate_force_max, takeoff, landing, fallback_start, contact, contact_known;
+    double sts_stages = 0;
+    double bound_steps[kStepBounds] = {};
   };
   State state() const {
-    return {double(row_.cycle), double(row_.steps), row_.dt_sum, row_.ma_max, row_.plate_force_max,
+    State s{double(row_.cycle), double(row_.steps), row_.dt_sum, row_.ma_max, row_.plate_force_max,
             row_.takeoff_phase, row_.landing_phase, fallback_start_, contact_ ? 1.0 : 0.0,
             contact_known_ ? 1.0 : 0.0};
+    s.sts_stages = row_.sts_stages;
+    for (int b = 0; b < kStepBounds; ++b) s.bound_steps[b] = row_.bound_steps[b];
+    return s;
   }
   void restore(const State& s, double fallback_total) {
     row_ = CycleRow{};
@@ -83,6 +96,8 @@ class CycleStats {
     row_.plate_force_max = s.plate_force_max;
     row_.takeoff_phase = s.takeoff;
     row_.landing_phase = s.landing;
+    row_.sts_stages = s.sts_stages;
+    for (int b = 0; b < kStepBounds; ++b) row_.bound_steps[b] = s.bound_steps[b];
     fallback_start_ = s.fallback_start;
     fallback_prev_ = fallback_total;
     contact_ = s.contact != 0;

@@ -10,6 +10,7 @@
 
 #include "granhydro/boundary/halo.hpp"
 #include "granhydro/boundary/plate.hpp"
+#include "granhydro/diagnostics/step_bound.hpp"
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
 #include "granhydro/driver/sim_config.hpp"
@@ -40,12 +41,6 @@ struct StepDiagnostics {
   double ceiling_force = 0;  // force of the ceiling on the grains, >= 0 (pushing down)
   double ma_1pct = 0;        // 1%-of-mass Mach number after the step (when enabled)
 };
-
-// What bound the time step (the smallest of the limits, after the growth cap and dt_max; `output`
-// when the step was shortened to land on an output time, `retry` when it was halved).
-enum class StepBound : int { acoustic = 0, positivity, viscous, thermal, cooling, growth, dt_max, output, retry,
-                             kCount };
-const char* step_bound_name(StepBound b);
 
 // How the last step went.
 struct StepInfo {
@@ -117,7 +112,9 @@ class Simulation {
   bool try_split_step(double dt, Counters& tally);
   // P over tau by RKL2 from the current state at time t; adds the wall impulses per tau and the
   // stages used; false when a stage was inadmissible.
-  bool parabolic_substep(double t, double tau, Counters& tally, double& plate, double& ceiling, int& stages);
+  // first_half: the step's opening half, whose limits are those dt was chosen with.
+  bool parabolic_substep(double t, double tau, bool first_half, Counters& tally, double& plate, double& ceiling,
+                         int& stages);
   void collisional_cooling_substep(double t, double tau, Counters& tally, bool refresh);
   // dt from the limits and the caps, and what bound it.
   double choose_dt(double dt_cap, double& dt_free);

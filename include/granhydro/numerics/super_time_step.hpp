@@ -56,9 +56,16 @@ class Rkl2Combination {
 };
 
 // Stage j of s over tau: U becomes Y_j from U = Y_{j-1}, U0 = Y_0, Fields::Y_prev = Y_{j-2} and
-// Fields::F (the viscous fluxes of Y_{j-1}); stage 1 also stores M(Y_0) in Fields::M0. Returns the
-// number of cells whose candidate was inadmissible (left unwritten).
-double rkl2_stage(const Fields& f, int s, int j, double tau);
+// Fields::F (the viscous fluxes of Y_{j-1}); stage 1 also stores M(Y_0) in Fields::M0. The interior
+// primitives W follow without an EOS evaluation (n, hence g0, is fixed: p, c, the transport
+// coefficients and gamma scale with powers of T), with the temperature floor applied and counted;
+// the ghosts are left to the caller. A cell whose candidate is inadmissible is left unwritten.
+struct Rkl2StageReport {
+  double inadmissible = 0;   // cells left unwritten (the step must be retaken)
+  double T_floor_cells = 0;  // cells raised to the temperature floor
+  double energy_added = 0;   // the energy that added (in Y_j; weigh it with rkl2_survival)
+};
+Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor);
 
 // U -> the exact cooling of every interior cell over tau, from the primitives W of U.
 void collisional_cooling(const Fields& f, double tau);
