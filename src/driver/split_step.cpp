@@ -83,6 +83,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
       r = rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor);
     }
     if (r.inadmissible > 0) return false;
+    rkl2_rotate(fields_);
     // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.
     tally.T_floor_cells += r.T_floor_cells;
     tally.energy_added += rkl2_survival(s, j) * r.energy_added;

@@ -1,6 +1,7 @@
 #include "granhydro/numerics/super_time_step.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/positivity.hpp"
@@ -101,20 +102,23 @@ struct Rkl2Stage {
         y[v] = mu * U(v, k, j, i) + nu * Yp(v, k, j, i) + (1.0 - mu - nu) * Y0(v, k, j, i) +
                tau * (mu_tilde * m[v] + gamma_tilde * M0(v, k, j, i));
     }
-    const bool ok = admissible(y);
-    for (int v = 0; v < kNCons; ++v) {
-      if (first) M0(v, k, j, i) = m[v];
-      Yp(v, k, j, i) = U(v, k, j, i);
-    }
-    if (!ok) {
+    // Y_j is written over Y_{j-2} (Fields::Y_prev), which no later stage needs; the caller then
+    // swaps the two arrays' roles (rkl2_rotate), so no copy of Y_{j-1} is made.
+    if (first)
+      for (int v = 0; v < kNCons; ++v) M0(v, k, j, i) = m[v];
+    // Admissible: finite and a positive internal energy (n > 0 is unchanged)
+    const double n = y[IDN], inv_n = 1.0 / n;
+    const double ux = y[IMX] * inv_n, uy = y[IMY] * inv_n, uz = y[IMZ] * inv_n;
+    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
+    const double eint = y[IEN] - ekin;
+    if (!(eint > 0.0) || !is_finite(eint) || !is_finite(ekin)) {
       flagged += 1.0;
+      for (int v = 0; v < kNCons; ++v) Yp(v, k, j, i) = U(v, k, j, i);  // left unwritten
       return;
     }
     // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too, and at fixed
     // n p is proportional to T, c, mu, lambda, kappa to sqrt(T), gamma to T^{3/2}.
-    const double n = y[IDN], ux = y[IMX] / n, uy = y[IMY] / n, uz = y[IMZ] / n;
-    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
-    double T = (y[IEN] - ekin) / (1.5 * n);
+    double T = eint * (2.0 / 3.0) * inv_n;
     if (!(T >= T_floor)) {
       T_cells += 1.0;
       const double E = ekin + 1.5 * n * T_floor;
@@ -122,7 +126,7 @@ struct Rkl2Stage {
       y[IEN] = E;
       T = T_floor;
     }
-    for (int v = 0; v < kNCons; ++v) U(v, k, j, i) = y[v];
+    for (int v = 0; v < kNCons; ++v) Yp(v, k, j, i) = y[v];
     const double ratio = T / W(PT, k, j, i), root = kmath::sqrt(ratio);
     W(PVX, k, j, i) = ux;
     W(PVY, k, j, i) = uy;
@@ -172,6 +176,8 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
                             r.inadmissible, r.T_floor_cells, r.energy_added);
   return r;
 }
+
+void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 
 void collisional_cooling(const Fields& f, double tau) {
   Cooling k{f.U, f.W, tau};

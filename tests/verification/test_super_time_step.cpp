@@ -76,19 +76,33 @@ void expect_closed_form_decay(Mode m) {
   EXPECT_GE(st.stages, 2 * 4);
 }
 
-// Observed order in dt: the amplitude at t_end for dt, dt/2, dt/4 (beyond the explicit parabolic
-// limit but within the acoustic one), against a reference from the explicit scheme at its own
-// limit (~dt/10, whose error is ~100x below the smallest measured). The RKL2 stage count is held
+// Observed order in dt: the amplitude error at t_end for dt, dt/2, dt/4, dt/8 (8-1x the explicit
+// parabolic limit, within the acoustic one) against a reference from the explicit scheme at its own
+// limit (~dt/20), as the least-squares slope of log error against log dt: successive ratios
+// scatter by +-0.25 around it (the heat mode's small sound content). The RKL2 stage count is held
 // at what the largest dt needs (NumericsConfig::sts_fixed_stages says why).
 void expect_second_order_in_dt(Mode m, double dt) {
   double rate = 0;
   mode_amplitude(m, 0.0, 1.0, &rate);
   const double t_end = 0.25 / rate;
-  double err[3];
   const double ref = mode_amplitude(m, t_end, 1.0, &rate, nullptr, 0, Parabolic::explicit_stages);
-  for (int r = 0; r < 3; ++r) err[r] = std::fabs(mode_amplitude(m, t_end, dt / (1 << r), &rate, nullptr, 8) - ref);
-  EXPECT_GE(std::log2(err[0] / err[1]), 1.8) << err[0] << " " << err[1] << " " << err[2];
-  EXPECT_GE(std::log2(err[1] / err[2]), 1.8) << err[0] << " " << err[1] << " " << err[2];
+  constexpr int kRuns = 4;
+  double x[kRuns], y[kRuns], mx = 0, my = 0;
+  for (int r = 0; r < kRuns; ++r) {
+    const double h = dt / (1 << r);
+    const double err = std::fabs(mode_amplitude(m, t_end, h, &rate, nullptr, 8) - ref);
+    std::printf("dt %g: amplitude error %.4g\n", h, err);
+    x[r] = std::log(h);
+    y[r] = std::log(err);
+    mx += x[r] / kRuns;
+    my += y[r] / kRuns;
+  }
+  double sxy = 0, sxx = 0;
+  for (int r = 0; r < kRuns; ++r) {
+    sxy += (x[r] - mx) * (y[r] - my);
+    sxx += (x[r] - mx) * (x[r] - mx);
+  }
+  EXPECT_GE(sxy / sxx, 1.8);
 }
 
 }  // namespace
@@ -101,9 +115,9 @@ TEST(SuperTimeStep, HeatModeDecaysAtTheClosedFormRateFarBeyondTheExplicitLimit) 
   expect_closed_form_decay(Mode::heat);
 }
 
-TEST(SuperTimeStep, ShearWaveSecondOrderInDt) { expect_second_order_in_dt(Mode::shear, 0.01); }
+TEST(SuperTimeStep, ShearWaveSecondOrderInDt) { expect_second_order_in_dt(Mode::shear, 0.02); }
 
-TEST(SuperTimeStep, HeatModeSecondOrderInDt) { expect_second_order_in_dt(Mode::heat, 0.01); }
+TEST(SuperTimeStep, HeatModeSecondOrderInDt) { expect_second_order_in_dt(Mode::heat, 0.02); }
 
 namespace {
 

@@ -55,8 +55,10 @@ class Rkl2Combination {
   double w0_ = 0, last_ = 0, before_last_ = 0;
 };
 
-// Stage j of s over tau: U becomes Y_j from U = Y_{j-1}, U0 = Y_0, Fields::Y_prev = Y_{j-2} and
-// Fields::F (the viscous fluxes of Y_{j-1}); stage 1 also stores M(Y_0) in Fields::M0. The interior
+// Stage j of s over tau: Y_j from U = Y_{j-1}, U0 = Y_0, Fields::Y_prev = Y_{j-2} and Fields::F (the
+// viscous fluxes of Y_{j-1}), written over Y_prev; then rkl2_rotate makes it U (and Y_{j-1} the new
+// Y_prev): the three states rotate through two arrays and U0, with no copy. Stage 1 (where
+// Y_prev is Y_0 = U0: its content is not read) also stores M(Y_0) in Fields::M0. The interior
 // primitives W follow without an EOS evaluation (n, hence g0, is fixed: p, c, the transport
 // coefficients and gamma scale with powers of T), with the temperature floor applied and counted;
 // the ghosts are left to the caller. A cell whose candidate is inadmissible is left unwritten.
@@ -66,6 +68,7 @@ struct Rkl2StageReport {
   double energy_added = 0;   // the energy that added (in Y_j; weigh it with rkl2_survival)
 };
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor);
+void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
 
 // U -> the exact cooling of every interior cell over tau, from the primitives W of U.
 void collisional_cooling(const Fields& f, double tau);
