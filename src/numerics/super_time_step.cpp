@@ -64,74 +64,84 @@ void Rkl2Combination::add(int j, double w) {
 
 namespace {
 
+// Branch-free per cell (selects instead of early returns, every variable written out), so the host
+// row loop vectorises; First: stage 1, which also stores M(Y_0).
+template <bool First>
 struct Rkl2Stage {
   Array4 U, Y0, Yp, M0, Fx, Fy, Fz, W;
   Box box;
-  double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
+  double inv_dx, inv_dy, inv_dz;  // 1/spacing, 0 for an inactive direction
   double tau, mu, nu, mu_tilde, gamma_tilde;
-  bool first;
   double T_floor, vol;
 
   // One (k, j) row: i runs contiguously (as mesh/loops.hpp's host row loop).
   KOKKOS_INLINE_FUNCTION void operator()(const int r, double& flagged, double& T_cells, double& energy) const {
     const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, flagged, T_cells, energy);
+    double f = 0, t = 0, e = 0;
+    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, f, t, e);
+    flagged += f;
+    T_cells += t;
+    energy += e;
   }
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, double& flagged, double& T_cells, double& energy) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& flagged, double& T_cells, double& energy) const {
     int k, j, i;
-    box.index(idx, k, j, i);
+    box.index(id, k, j, i);
     cell(k, j, i, flagged, T_cells, energy);
   }
 
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
-    // M(Y_{j-1}) = -div F; no mass flux in the parabolic part
-    double m[kNCons] = {0, 0, 0, 0, 0};
-    for (int v = IMX; v < kNCons; ++v) {
-      double d = 0.0;
-      if (idx != 0.0) d += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * idx;
-      if (idy != 0.0) d += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * idy;
-      if (idz != 0.0) d += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * idz;
-      m[v] = -d;
-    }
-    double y[kNCons];
-    y[IDN] = U(IDN, k, j, i);
-    if (first) {
-      for (int v = IMX; v < kNCons; ++v) y[v] = U(v, k, j, i) + mu_tilde * tau * m[v];
+  // -div F of variable v: M(Y_{j-1}); there is no mass flux in the parabolic part.
+  KOKKOS_INLINE_FUNCTION double rate(int v, int k, int j, int i) const {
+    double d = 0.0;
+    if (inv_dx != 0.0) d += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * inv_dx;
+    if (inv_dy != 0.0) d += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * inv_dy;
+    if (inv_dz != 0.0) d += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * inv_dz;
+    return -d;
+  }
+  KOKKOS_INLINE_FUNCTION double stage(int v, int k, int j, int i, double m) const {
+    if constexpr (First) {
+      M0(v, k, j, i) = m;
+      return U(v, k, j, i) + mu_tilde * tau * m;
     } else {
-      for (int v = IMX; v < kNCons; ++v)
-        y[v] = mu * U(v, k, j, i) + nu * Yp(v, k, j, i) + (1.0 - mu - nu) * Y0(v, k, j, i) +
-               tau * (mu_tilde * m[v] + gamma_tilde * M0(v, k, j, i));
+      return mu * U(v, k, j, i) + nu * Yp(v, k, j, i) + (1.0 - mu - nu) * Y0(v, k, j, i) +
+             tau * (mu_tilde * m + gamma_tilde * M0(v, k, j, i));
     }
+  }
+
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
+    const double n = U(IDN, k, j, i);
+    const double mx = stage(IMX, k, j, i, rate(IMX, k, j, i)), my = stage(IMY, k, j, i, rate(IMY, k, j, i)),
+                 mz = stage(IMZ, k, j, i, rate(IMZ, k, j, i));
+    double E = stage(IEN, k, j, i, rate(IEN, k, j, i));
+    // Admissible: finite and a positive internal energy (n > 0 is unchanged). An inadmissible
+    // candidate is not written (the driver retakes the step).
+    const double inv_n = 1.0 / n;
+    const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
+    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
+    const double eint = E - ekin;
+    const bool ok = eint > 0.0 && is_finite(eint) && is_finite(ekin);
+    flagged += ok ? 0.0 : 1.0;
+    // The temperature floor, counted
+    const double T_raw = eint * (2.0 / 3.0) * inv_n;
+    const bool floor = ok && !(T_raw >= T_floor);
+    const double E_floor = ekin + 1.5 * n * T_floor;
+    T_cells += floor ? 1.0 : 0.0;
+    energy += floor ? (E_floor - E) * vol : 0.0;
+    E = floor ? E_floor : E;
+    const double T = floor ? T_floor : T_raw;
     // Y_j is written over Y_{j-2} (Fields::Y_prev), which no later stage needs; the caller then
     // swaps the two arrays' roles (rkl2_rotate), so no copy of Y_{j-1} is made.
-    if (first)
-      for (int v = 0; v < kNCons; ++v) M0(v, k, j, i) = m[v];
-    // Admissible: finite and a positive internal energy (n > 0 is unchanged)
-    const double n = y[IDN], inv_n = 1.0 / n;
-    const double ux = y[IMX] * inv_n, uy = y[IMY] * inv_n, uz = y[IMZ] * inv_n;
-    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
-    const double eint = y[IEN] - ekin;
-    if (!(eint > 0.0) || !is_finite(eint) || !is_finite(ekin)) {
-      flagged += 1.0;
-      for (int v = 0; v < kNCons; ++v) Yp(v, k, j, i) = U(v, k, j, i);  // left unwritten
-      return;
-    }
+    Yp(IDN, k, j, i) = n;
+    Yp(IMX, k, j, i) = ok ? mx : U(IMX, k, j, i);
+    Yp(IMY, k, j, i) = ok ? my : U(IMY, k, j, i);
+    Yp(IMZ, k, j, i) = ok ? mz : U(IMZ, k, j, i);
+    Yp(IEN, k, j, i) = ok ? E : U(IEN, k, j, i);
     // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too, and at fixed
     // n p is proportional to T, c, mu, lambda, kappa to sqrt(T), gamma to T^{3/2}.
-    double T = eint * (2.0 / 3.0) * inv_n;
-    if (!(T >= T_floor)) {
-      T_cells += 1.0;
-      const double E = ekin + 1.5 * n * T_floor;
-      energy += (E - y[IEN]) * vol;
-      y[IEN] = E;
-      T = T_floor;
-    }
-    for (int v = 0; v < kNCons; ++v) Yp(v, k, j, i) = y[v];
-    const double ratio = T / W(PT, k, j, i), root = kmath::sqrt(ratio);
-    W(PVX, k, j, i) = ux;
-    W(PVY, k, j, i) = uy;
-    W(PVZ, k, j, i) = uz;
-    W(PT, k, j, i) = T;
+    const double ratio = ok ? T / W(PT, k, j, i) : 1.0, root = kmath::sqrt(ratio);
+    W(PVX, k, j, i) = ok ? ux : W(PVX, k, j, i);
+    W(PVY, k, j, i) = ok ? uy : W(PVY, k, j, i);
+    W(PVZ, k, j, i) = ok ? uz : W(PVZ, k, j, i);
+    W(PT, k, j, i) = ok ? T : W(PT, k, j, i);
     W(PP, k, j, i) *= ratio;
     W(PC, k, j, i) *= root;
     W(PMU, k, j, i) *= root;
@@ -140,6 +150,25 @@ struct Rkl2Stage {
     W(PGAM, k, j, i) *= ratio * root;
   }
 };
+
+template <bool First>
+Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
+  const Grid& gr = f.grid;
+  const Box box = gr.interior();
+  Rkl2Stage<First> k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W, box,
+                     gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
+                     gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde,
+                     T_floor, gr.cell_volume()};
+  Rkl2StageReport r;
+  // the walk of mesh/loops.hpp (rows on the host, one index per cell on a device), with three sums
+  if constexpr (kHostLoops)
+    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), k,
+                            r.inadmissible, r.T_floor_cells, r.energy_added);
+  else
+    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), k,
+                            r.inadmissible, r.T_floor_cells, r.energy_added);
+  return r;
+}
 
 struct Cooling {
   Array4 U, W;
@@ -159,22 +188,8 @@ struct Cooling {
 }  // namespace
 
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor) {
-  const Grid& gr = f.grid;
   const Rkl2Coefficients c = rkl2_coefficients(s, j);
-  const Box box = gr.interior();
-  Rkl2Stage k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W, box,
-              gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-              gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde, j == 1,
-              T_floor, gr.cell_volume()};
-  Rkl2StageReport r;
-  // the walk of mesh/loops.hpp (rows on the host, one index per cell on a device), with three sums
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), k,
-                            r.inadmissible, r.T_floor_cells, r.energy_added);
-  else
-    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), k,
-                            r.inadmissible, r.T_floor_cells, r.energy_added);
-  return r;
+  return j == 1 ? launch_stage<true>(f, c, tau, T_floor) : launch_stage<false>(f, c, tau, T_floor);
 }
 
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
