@@ -182,6 +182,8 @@ double Simulation::step(double dt_cap) {
   for (int attempt = 0;; ++attempt) {
     Counters tally;
     if (try_step(dt, tally)) {
+      // W from U afresh at the end of every step (the split step's sub-steps rescale it in place,
+      // equal to round-off): so W is a function of U alone and a restart continues bit for bit.
       refresh_primitives(t_ + dt, tally, 1.0);
       counters_.nu_floor_cells += tally.nu_floor_cells;
       counters_.mass_added += tally.mass_added;

@@ -13,13 +13,12 @@ bool Simulation::try_split_step(double dt, Counters& tally) {
   const double half = 0.5 * dt;
   double plate_p = 0, ceiling_p = 0, plate_h = 0, ceiling_h = 0;
   int stages = 0;
-  collisional_cooling_substep(t_, half, tally, true);
+  collisional_cooling_substep(t_, half, tally);
   if (!parabolic_substep(t_, half, true, tally, plate_p, ceiling_p, stages)) return false;
   if (!hyperbolic_step(dt, tally, plate_h, ceiling_h)) return false;
   refresh_primitives(t_ + dt, tally, 1.0);
   if (!parabolic_substep(t_ + dt, half, false, tally, plate_p, ceiling_p, stages)) return false;
-  // The last stage left W fresh; step() refreshes it after the cooling.
-  collisional_cooling_substep(t_ + dt, half, tally, false);
+  collisional_cooling_substep(t_ + dt, half, tally);  // step() then recomputes W from U
   // Force = impulse / dt: each parabolic half step covers dt/2 of it.
   diag_.plate_force = plate_h + 0.5 * plate_p;
   diag_.ceiling_force = ceiling_h + 0.5 * ceiling_p;
@@ -27,14 +26,17 @@ bool Simulation::try_split_step(double dt, Counters& tally) {
   return true;
 }
 
-void Simulation::collisional_cooling_substep(double t, double tau, Counters& tally, bool refresh) {
+void Simulation::collisional_cooling_substep(double t, double tau, Counters& tally) {
   if (!cfg_.numerics.collisional_loss) return;
+  Rkl2StageReport r;
   {
     KernelTimes::Scope s(times_, "cooling");
-    collisional_cooling(fields_, tau);
+    r = collisional_cooling(fields_, tau, cfg_.floors.T_floor);
   }
-  // Cooling keeps T > 0 (it may cross the floor, which is then counted); W must follow U.
-  if (refresh) refresh_primitives(t, tally, 1.0);
+  // Cooling keeps T > 0; a cell it takes below the floor is raised to it, counted.
+  tally.T_floor_cells += r.T_floor_cells;
+  tally.energy_added += r.energy_added;
+  fill_ghosts(t);
 }
 
 bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counters& tally, double& plate,

@@ -64,30 +64,57 @@ void Rkl2Combination::add(int j, double w) {
 
 namespace {
 
-// Branch-free per cell (selects instead of early returns, every variable written out), so the host
-// row loop vectorises; First: stage 1, which also stores M(Y_0).
+// The walk of mesh/loops.hpp (one (k, j) row per iteration on the host, i contiguous; one index
+// per cell on a device) for a kernel with cell(k, j, i, a, b, c) that sums three things.
+template <class Kernel>
+struct Sum3Walk {
+  Kernel kernel;
+  Box box;
+  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& a, double& b, double& c) const {
+    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+    double sa = 0, sb = 0, sc = 0;
+    for (int i = box.i0; i < box.i0 + box.ni; ++i) kernel.cell(k, j, i, sa, sb, sc);
+    a += sa;
+    b += sb;
+    c += sc;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& a, double& b, double& c) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    kernel.cell(k, j, i, a, b, c);
+  }
+};
+
+template <class Kernel>
+void sum3_each_cell(const char* name, const Box& box, const Kernel& kernel, double& a, double& b, double& c) {
+  const Sum3Walk<Kernel> walk{kernel, box};
+  if constexpr (kHostLoops)
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), walk, a, b, c);
+  else
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
+}
+
+// W of a cell whose T changed at fixed n (so fixed g0): p scales with T, c, mu, lambda and kappa
+// with sqrt(T), gamma with T^{3/2}. No EOS evaluation.
+KOKKOS_INLINE_FUNCTION void rescale_to_temperature(const Array4& W, int k, int j, int i, double T) {
+  const double ratio = T / W(PT, k, j, i), root = kmath::sqrt(ratio);
+  W(PT, k, j, i) = T;
+  W(PP, k, j, i) *= ratio;
+  W(PC, k, j, i) *= root;
+  W(PMU, k, j, i) *= root;
+  W(PLAM, k, j, i) *= root;
+  W(PKAP, k, j, i) *= root;
+  W(PGAM, k, j, i) *= ratio * root;
+}
+
+// Branch-free per cell (selects instead of early returns, every variable written out); First:
+// stage 1, which also stores M(Y_0).
 template <bool First>
 struct Rkl2Stage {
   Array4 U, Y0, Yp, M0, Fx, Fy, Fz, W;
-  Box box;
   double inv_dx, inv_dy, inv_dz;  // 1/spacing, 0 for an inactive direction
   double tau, mu, nu, mu_tilde, gamma_tilde;
   double T_floor, vol;
-
-  // One (k, j) row: i runs contiguously (as mesh/loops.hpp's host row loop).
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& flagged, double& T_cells, double& energy) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    double f = 0, t = 0, e = 0;
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, f, t, e);
-    flagged += f;
-    T_cells += t;
-    energy += e;
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& flagged, double& T_cells, double& energy) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    cell(k, j, i, flagged, T_cells, energy);
-  }
 
   // -div F of variable v: M(Y_{j-1}); there is no mass flux in the parabolic part.
   KOKKOS_INLINE_FUNCTION double rate(int v, int k, int j, int i) const {
@@ -135,53 +162,42 @@ struct Rkl2Stage {
     Yp(IMY, k, j, i) = ok ? my : U(IMY, k, j, i);
     Yp(IMZ, k, j, i) = ok ? mz : U(IMZ, k, j, i);
     Yp(IEN, k, j, i) = ok ? E : U(IEN, k, j, i);
-    // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too, and at fixed
-    // n p is proportional to T, c, mu, lambda, kappa to sqrt(T), gamma to T^{3/2}.
-    const double ratio = ok ? T / W(PT, k, j, i) : 1.0, root = kmath::sqrt(ratio);
+    // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too.
     W(PVX, k, j, i) = ok ? ux : W(PVX, k, j, i);
     W(PVY, k, j, i) = ok ? uy : W(PVY, k, j, i);
     W(PVZ, k, j, i) = ok ? uz : W(PVZ, k, j, i);
-    W(PT, k, j, i) = ok ? T : W(PT, k, j, i);
-    W(PP, k, j, i) *= ratio;
-    W(PC, k, j, i) *= root;
-    W(PMU, k, j, i) *= root;
-    W(PLAM, k, j, i) *= root;
-    W(PKAP, k, j, i) *= root;
-    W(PGAM, k, j, i) *= ratio * root;
+    rescale_to_temperature(W, k, j, i, ok ? T : W(PT, k, j, i));
   }
 };
 
 template <bool First>
 Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
   const Grid& gr = f.grid;
-  const Box box = gr.interior();
-  Rkl2Stage<First> k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W, box,
-                     gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                     gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde,
-                     T_floor, gr.cell_volume()};
+  const Rkl2Stage<First> k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W,
+                           gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
+                           gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde,
+                           T_floor, gr.cell_volume()};
   Rkl2StageReport r;
-  // the walk of mesh/loops.hpp (rows on the host, one index per cell on a device), with three sums
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), k,
-                            r.inadmissible, r.T_floor_cells, r.energy_added);
-  else
-    Kokkos::parallel_reduce("rkl2_stage", Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), k,
-                            r.inadmissible, r.T_floor_cells, r.energy_added);
+  sum3_each_cell("rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
   return r;
 }
 
 struct Cooling {
   Array4 U, W;
-  double tau;
+  double tau, T_floor, vol;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
-    // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T)
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+    // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T); W is
+    // the cell's (T >= T_floor > 0)
     const double n = W(PN, k, j, i), T = W(PT, k, j, i), gam = W(PGAM, k, j, i);
-    if (!(T > 0.0) || !(gam > 0.0)) return;
     const double s = 1.0 + gam * tau / (3.0 * n * T);
-    const double mx = U(IMX, k, j, i), my = U(IMY, k, j, i), mz = U(IMZ, k, j, i);
-    const double ekin = 0.5 * (mx * mx + my * my + mz * mz) / U(IDN, k, j, i);
-    U(IEN, k, j, i) = ekin + 1.5 * n * T / (s * s);
+    const double T_cool = T / (s * s);
+    const bool floor = !(T_cool >= T_floor);
+    const double T_new = floor ? T_floor : T_cool;
+    T_cells += floor ? 1.0 : 0.0;
+    energy += floor ? 1.5 * n * (T_floor - T_cool) * vol : 0.0;
+    U(IEN, k, j, i) += 1.5 * n * (T_new - T);
+    rescale_to_temperature(W, k, j, i, T_new);
   }
 };
 
@@ -194,9 +210,11 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 
-void collisional_cooling(const Fields& f, double tau) {
-  Cooling k{f.U, f.W, tau};
-  for_each_cell("collisional_cooling", f.grid.interior(), k);
+Rkl2StageReport collisional_cooling(const Fields& f, double tau, double T_floor) {
+  const Cooling k{f.U, f.W, tau, T_floor, f.grid.cell_volume()};
+  Rkl2StageReport r;
+  sum3_each_cell("collisional_cooling", f.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
+  return r;
 }
 
 }  // namespace granhydro

@@ -32,7 +32,9 @@ TEST(Rkl2Coefficients, StageCountCoversTheRatioAndNoFewerWould) {
     const int s = rkl2_stages(r);
     EXPECT_GE(s, 2);
     EXPECT_GE(rkl2_reach(s), r);
-    if (s > 2) EXPECT_LT(rkl2_reach(s - 1), r) << r;
+    if (s > 2) {
+      EXPECT_LT(rkl2_reach(s - 1), r) << r;
+    }
   }
   EXPECT_EQ(rkl2_reach(2), 1.0);
 }

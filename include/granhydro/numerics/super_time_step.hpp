@@ -70,7 +70,9 @@ struct Rkl2StageReport {
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor);
 void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
 
-// U -> the exact cooling of every interior cell over tau, from the primitives W of U.
-void collisional_cooling(const Fields& f, double tau);
+// U -> the exact cooling of every interior cell over tau, from the primitives W of U, and W with
+// it (rescaled at fixed n, as in a stage), the temperature floor applied and counted; the ghosts are
+// left to the caller. (`inadmissible` is always 0: the solution stays positive.)
+Rkl2StageReport collisional_cooling(const Fields& f, double tau, double T_floor);
 
 }  // namespace granhydro
