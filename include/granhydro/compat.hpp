@@ -29,6 +29,25 @@ using ExecSpace = Kokkos::DefaultExecutionSpace;
 #endif
 using Policy = Kokkos::RangePolicy<ExecSpace>;
 
+// Fully unroll the short loop that follows (over velocity components or conserved variables), so
+// that the loop around a kernel's body is the one the compiler vectorises: gcc otherwise
+// vectorises the 3- or 5-trip inner loop and gives up on the row.
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__clang__)
+#define GRANHYDRO_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define GRANHYDRO_UNROLL _Pragma("GCC unroll 8")
+#else
+#define GRANHYDRO_UNROLL
+#endif
+
+// The iterations of the loop that follows are independent (each writes only its own cells): lets
+// gcc vectorise a row whose stores it cannot tell apart from its loads.
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDA_ARCH__) && !defined(__NVCC__)
+#define GRANHYDRO_IVDEP _Pragma("GCC ivdep")
+#else
+#define GRANHYDRO_IVDEP
+#endif
+
 // Kokkos::numbers::pi is 5.x only.
 constexpr double kPi = 3.14159265358979323846;
 

@@ -13,7 +13,32 @@
 
 namespace granhydro {
 
-constexpr bool kHostLoops =
+// Whether an execution space runs on the host's cores. Decided by the execution space, not by where
+// its memory lives: a CUDA build with unified memory can read its fields from the host, but its
+// kernels still run as GPU threads and want the flat, coalesced pattern.
+template <class E>
+constexpr bool is_host_execution_space() {
+  bool host = false;
+#if defined(KOKKOS_ENABLE_SERIAL)
+  host = host || std::is_same<E, Kokkos::Serial>::value;
+#endif
+#if defined(KOKKOS_ENABLE_OPENMP)
+  host = host || std::is_same<E, Kokkos::OpenMP>::value;
+#endif
+#if defined(KOKKOS_ENABLE_THREADS)
+  host = host || std::is_same<E, Kokkos::Threads>::value;
+#endif
+#if defined(KOKKOS_ENABLE_HPX)
+  host = host || std::is_same<E, Kokkos::Experimental::HPX>::value;
+#endif
+  return host;
+}
+
+// The loop pattern of every kernel (below).
+constexpr bool kHostLoops = is_host_execution_space<ExecSpace>();
+// Whether the fields' memory is readable from the host (no mirror copy needed for output); with
+// unified memory this is true while kHostLoops is false.
+constexpr bool kHostMemory =
     Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible;
 
 template <class F>
@@ -22,7 +47,10 @@ struct RowLoop {
   Box b;
   KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
     const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
-    for (int i = b.i0; i < b.i0 + b.ni; ++i) f(k, j, i);
+    // Bounds in locals: the compiler cannot prove the kernel's stores leave b alone, and a bound
+    // it must reload keeps it from counting (and vectorising) the loop.
+    const int i0 = b.i0, i1 = b.i0 + b.ni;
+    for (int i = i0; i < i1; ++i) f(k, j, i);
   }
 };
 
@@ -43,7 +71,12 @@ struct RowLoopSum {
   Box b;
   KOKKOS_INLINE_FUNCTION void operator()(const int r, double& sum) const {
     const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
-    for (int i = b.i0; i < b.i0 + b.ni; ++i) f(k, j, i, sum);
+    // A local accumulator: the reference could alias the kernel's stores, which keeps the compiler
+    // from holding the sum in a register (or vectorising the row).
+    double s = 0;
+    const int i0 = b.i0, i1 = b.i0 + b.ni;
+    for (int i = i0; i < i1; ++i) f(k, j, i, s);
+    sum += s;
   }
 };
 
@@ -62,6 +95,26 @@ template <class F>
 void for_each_cell(const char* name, const Box& b, const F& f) {
   if constexpr (kHostLoops)
     Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowLoop<F>{f, b});
+  else
+    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoop<F>{f, b});
+}
+
+// Kernels that also provide row(k, j, i0, i1) (a whole row of i on host backends, to set up row
+// pointers once and let the compiler vectorise the i loop); device backends call operator()(k, j, i).
+template <class F>
+struct RowsLoop {
+  F f;
+  Box b;
+  KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
+    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
+    f.row(k, j, b.i0, b.i0 + b.ni);
+  }
+};
+
+template <class F>
+void for_each_row(const char* name, const Box& b, const F& f) {
+  if constexpr (kHostLoops)
+    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowsLoop<F>{f, b});
   else
     Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoop<F>{f, b});
 }
