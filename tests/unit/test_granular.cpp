@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "granhydro/driver/sim_config.hpp"
 #include "granhydro/physics/granular.hpp"
@@ -137,4 +138,61 @@ TEST(Granular, KnudsenLimiter) {
   Granular g0 = bd11();
   EXPECT_DOUBLE_EQ(g.transport(n_dense, T).mu, g0.transport(n_dense, T).mu);
   EXPECT_DOUBLE_EQ(g.transport(n_dense, T).kappa, g0.transport(n_dense, T).kappa);
+}
+
+// The fused EOS of the primitives kernel against the separate reference functions, across the
+// dilute, dense and past-the-cap ranges, with the Knudsen limiter on and off.
+TEST(Granular, CellEosAgreesWithTheSeparateFunctions) {
+  for (double ell_max : {0.0, 10.0}) {
+    Granular g = bd11();
+    g.ell_max = ell_max;
+    for (double nu : {1e-9, 1e-6, 1e-3, 0.05, 0.3, 0.55, 0.62, 0.644, 0.645, 0.66, 0.75})
+      for (double T : {1e-8, 0.037, 2.0}) {
+        const double n = g.number_density(nu);
+        const granhydro::CellEos q = g.cell_eos(n, T);
+        const granhydro::Transport t = g.transport(n, T);
+        EXPECT_LT(rel(q.p, g.pressure(n, T)), 1e-13) << nu << " " << T;
+        EXPECT_LT(rel(q.c, g.sound_speed(n, T)), 1e-13) << nu << " " << T;
+        EXPECT_LT(rel(q.mu, t.mu), 1e-13) << nu << " " << T;
+        EXPECT_LT(rel(q.lambda, t.lambda), 1e-13) << nu << " " << T;
+        EXPECT_LT(rel(q.kappa, t.kappa), 1e-13) << nu << " " << T;
+        EXPECT_LT(rel(q.gamma, g.collisional_loss(n, T)), 1e-13) << nu << " " << T;
+      }
+  }
+}
+
+// The Halley inversion started from a cell (the hydrostatic reconstruction's) against the Newton
+// reference, for face states around cells from dilute to past the cap: the face pressure ranges
+// over the clamp 0.25 p0 up to 4 p0, its temperature over half to twice the cell's.
+TEST(Granular, DensityFromPressureNearAgreesWithNewton) {
+  const Granular g = bd11();
+  double worst = 0.0;
+  for (double nu0 : {1e-6, 1e-4, 0.01, 0.1, 0.3, 0.5, 0.6, 0.64, 0.645, 0.66, 0.7})
+    for (double pr : {0.25, 0.5, 0.9, 0.999, 1.0, 1.001, 1.1, 2.0, 4.0})
+      for (double Tr : {0.5, 0.9, 1.0, 1.2, 2.0}) {
+        const double n0 = g.number_density(nu0), T0 = 0.037, p0 = g.pressure(n0, T0);
+        const double p = pr * p0, T = Tr * T0;
+        const double n = g.density_from_pressure_near(p, T, n0, p0 / (n0 * T0));
+        const double ref = g.density_from_pressure(p, T, n0);
+        worst = std::fmax(worst, rel(n, ref));
+        EXPECT_LT(rel(n, ref), 1e-13) << nu0 << " " << pr << " " << Tr;
+        EXPECT_LT(rel(g.pressure(n, T), p), 1e-12) << nu0 << " " << pr << " " << Tr;
+      }
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+}
+
+// g0's second derivative (Halley's method uses it) against a centred difference of the first.
+TEST(Granular, G0SecondDerivativeMatchesCentredDifference) {
+  const Granular g = bd11();
+  for (double nu : {1e-3, 0.1, 0.4, 0.6, 0.64}) {
+    double gg, dg, d2g, gp, dgp, d2gp, gm, dgm, d2gm;
+    const double h = 1e-6 * nu;
+    g.g0_derivatives(nu, gg, dg, d2g);
+    g.g0_derivatives(nu + h, gp, dgp, d2gp);
+    g.g0_derivatives(nu - h, gm, dgm, d2gm);
+    EXPECT_LT(rel(d2g, (dgp - dgm) / (2 * h)), 1e-5) << nu;
+  }
+  double gg, dg, d2g;
+  g.g0_derivatives(0.7, gg, dg, d2g);  // linear past the cap
+  EXPECT_EQ(d2g, 0.0);
 }

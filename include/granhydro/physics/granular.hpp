@@ -13,6 +13,13 @@ struct Transport {
   double kappa;   // thermal conductivity
 };
 
+// Everything the primitives kernel derives from (n, T) in a cell.
+struct CellEos {
+  double p, c;               // pressure, adiabatic sound speed
+  double mu, lambda, kappa;  // transport coefficients (Knudsen-limited)
+  double gamma;              // collisional energy loss rate
+};
+
 // The model's parameters. They have no defaults here: the run's defaults are SimConfig's
 // (driver/sim_config.hpp), the one place each is set, so a Granular is always a config's
 // (`SimConfig{}.granular` for the defaults) or has every member set.
@@ -96,6 +103,47 @@ struct Granular {
     return number_density(nu);
   }
 
+  // g0 and its first two derivatives in nu (Halley's method below needs the second). Below the cap
+  // dg = (a/nu) g (g - 1) and d2g = (a/nu) [dg (2g - 1) - g (g - 1)/nu]; past it g is linear.
+  KOKKOS_INLINE_FUNCTION void g0_derivatives(double nu, double& g, double& dg, double& d2g) const {
+    g0_and_slope(nu, g, dg);
+    d2g = nu <= nu_cap && nu > 0.0 ? g0_exponent() / nu * (dg * (2.0 * g - 1.0) - g * (g - 1.0) / nu) : 0.0;
+  }
+
+  // The same inversion as density_from_pressure, started from a cell (n0, chi0 = p0/(n0 T0)) whose
+  // chi is already known, as in the hydrostatic reconstruction: the cell's g0 follows from chi0
+  // without a pow, so the first step is free. Halley's method (cubic) then needs one or two pows
+  // where Newton needed four to six: each pow was most of the cost of the z flux. It stops once a
+  // step is below 1e-7 relative: the next one would be O(1e-21), far below round-off (the unit
+  // test checks agreement with density_from_pressure to 1e-13 over the whole range).
+  KOKKOS_INLINE_FUNCTION double density_from_pressure_near(double p, double T, double n0, double chi0) const {
+    const double target = volume_fraction(p / T);  // nu chi(nu) must equal this
+    const double e2 = 2.0 * (1.0 + e), a = g0_exponent();
+    double nu = dmax(volume_fraction(n0), 1e-300);
+    for (int it = 0; it < 40; ++it) {
+      double g, dg, d2g;
+      if (it == 0 && nu <= nu_cap) {
+        g = (chi0 - 1.0) / (e2 * nu);  // chi = 1 + 2(1+e) nu g0
+        dg = (a / nu) * g * (g - 1.0);
+        d2g = (a / nu) * (dg * (2.0 * g - 1.0) - g * (g - 1.0) / nu);
+      } else {
+        g0_derivatives(nu, g, dg, d2g);
+      }
+      const double c = 1.0 + e2 * nu * g, dc = e2 * (g + nu * dg), d2c = e2 * (2.0 * dg + nu * d2g);
+      const double f = nu * c - target, df = c + nu * dc, d2f = 2.0 * dc + nu * d2c;
+      const double newton = f / df;
+      // Halley's correction; f is convex and increasing, so den > 1/2 except far from the root,
+      // where the plain Newton step is the safe one.
+      const double den = 1.0 - 0.5 * newton * d2f / df;
+      double next = nu - (den > 0.5 ? newton / den : newton);
+      if (!(next > 0.0)) next = 0.5 * nu;
+      const bool done = dabs(next - nu) <= 1e-7 * nu;
+      nu = next;
+      if (done) break;
+    }
+    return number_density(nu);
+  }
+
   // p and c together from one evaluation of g0 (the hot path of the flux kernels); returns g0.
   KOKKOS_INLINE_FUNCTION double pressure_and_sound_speed(double n, double T, double& p, double& c) const {
     const double nu = volume_fraction(n);
@@ -151,6 +199,44 @@ struct Granular {
     t.kappa = lim * (15.0 * sqpi / 16.0) * sigma * sqT * (5.0 / 24.0 * n_over_G + n * (1.0 + ckap * Gv));
     return t;
   }
+  // pressure_and_sound_speed, transport and collisional_loss fused for the primitives kernel: one
+  // pow, two divisions (1/n, 1/(1-x)) and two square roots per cell where the separate functions
+  // took seven divisions and four roots. Divisions by parameters are written as products with
+  // their reciprocals, which the compiler hoists out of the cell loop; 1/g0 = 1 - x below the cap.
+  // Agrees with the separate functions to round-off (unit test: 1e-13 relative).
+  KOKKOS_INLINE_FUNCTION CellEos cell_eos(double n, double T) const {
+    const double vf = (kPi / 6.0) * sigma * sigma * sigma;  // nu per particle density
+    const double nu = volume_fraction(n);
+    const double a = g0_exponent();
+    double g, dg, inv_g;
+    if (nu > 0.0 && nu <= nu_cap) {
+      const double x = kmath::pow(nu * (1.0 / nu_max), a);
+      inv_g = 1.0 - x;
+      g = 1.0 / inv_g;
+      dg = a * ((1.0 / n) * (1.0 / vf)) * g * (g - 1.0);  // (a/nu) g (g - 1)
+    } else {
+      g0_and_slope(nu, g, dg);
+      inv_g = 1.0 / g;
+    }
+    const double e2 = 2.0 * (1.0 + e);
+    const double ch = 1.0 + e2 * nu * g, dch = e2 * (g + nu * dg);
+    const double Tp = dmax(T, 0.0), sqT = kmath::sqrt(Tp);
+    const double sqpi = kmath::sqrt(kPi);
+    const double inv_sigma = 1.0 / sigma;
+    CellEos q;
+    q.p = n * T * ch;
+    q.c = kmath::sqrt(Tp * (ch + (2.0 / 3.0) * ch * ch + nu * dch));
+    const double Gv = nu * g;
+    const double n_over_G = (1.0 / vf) * inv_g;  // n/G = 6/(pi s^3 g0)
+    const double cmu = 0.8 * (1.0 + 12.0 / kPi), ckap = 1.2 * (1.0 + 32.0 / (9.0 * kPi));
+    const double lim = ell_max <= 0.0 ? 1.0 : dmin(1.0, ell_max * 6.0 * kmath::sqrt(2.0) * nu * g * inv_sigma);
+    q.mu = lim * (sqpi / 6.0) * sigma * sqT * (5.0 / 16.0 * n_over_G + n * (1.0 + cmu * Gv));
+    q.lambda = lim * (8.0 / (3.0 * sqpi)) * n * sigma * sqT * Gv;
+    q.kappa = lim * (15.0 * sqpi / 16.0) * sigma * sqT * (5.0 / 24.0 * n_over_G + n * (1.0 + ckap * Gv));
+    q.gamma = (12.0 / sqpi) * (1.0 - e * e) * n * Tp * sqT * nu * g * inv_sigma;
+    return q;
+  }
+
   KOKKOS_INLINE_FUNCTION double shear_viscosity(double n, double T) const { return transport(n, T).mu; }
   KOKKOS_INLINE_FUNCTION double bulk_viscosity(double n, double T) const { return transport(n, T).lambda; }
   KOKKOS_INLINE_FUNCTION double conductivity(double n, double T) const { return transport(n, T).kappa; }
