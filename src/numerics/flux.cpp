@@ -9,13 +9,25 @@
 namespace granhydro {
 namespace {
 
+// The face loops are vectorised only where the CPU has wide vectors with blends (AVX2 and up, i.e.
+// a native build here): with SSE2 alone (a portable x86-64 build) the vectorised rows measured
+// 1.1-1.9x slower than scalar ones, the selects of the limiter and HLL costing three instructions
+// each.
+#if defined(__AVX2__) || defined(__AVX512F__)
+#define GRANHYDRO_FACE_LOOP GRANHYDRO_IVDEP
+#else
+#define GRANHYDRO_FACE_LOOP
+#endif
+
 struct FaceState {
   double n, u[3], T, p, c;
+  double eos;  // 1 where n comes (or, deferred, must come) from the EOS; a double, so that the
+               // vectorised z loop has one element size
 };
 
 // Physical flux along D of a face state, and its conserved vector.
 template <int D>
-KOKKOS_INLINE_FUNCTION void physical_flux(const FaceState& s, double F[kNCons], double U[kNCons]) {
+KOKKOS_FORCEINLINE_FUNCTION void physical_flux(const FaceState& s, double F[kNCons], double U[kNCons]) {
   const double un = s.u[D];
   const double E = 0.5 * s.n * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]) + 1.5 * s.n * s.T;
   U[IDN] = s.n;
@@ -31,27 +43,52 @@ KOKKOS_INLINE_FUNCTION void physical_flux(const FaceState& s, double F[kNCons], 
   F[IEN] = (E + s.p) * un;
 }
 
+// W around one face, as a pointer to the cell above it and two strides: the variable's and the
+// one along D. Kokkos's View indexing converts every index to size_t, which gcc cannot follow as
+// an affine function of i, so a row of View reads never vectorised; plain pointer offsets from a
+// row's base can. (The debug build reads through the bounds-checked View instead.)
+template <int D>
+struct Column {
+#if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
+  Array4 W;
+  int k, j, i;
+  KOKKOS_FORCEINLINE_FUNCTION Column(const Array4& W_, int k_, int j_, int i_) : W(W_), k(k_), j(j_), i(i_) {}
+  KOKKOS_FORCEINLINE_FUNCTION double operator()(int v, int s) const { return at<D>(W, v, k, j, i, s); }
+#else
+  const double* p;
+  long sv, sd;
+  KOKKOS_FORCEINLINE_FUNCTION Column(const Array4& W, int k, int j, int i)
+      : p(&W(0, k, j, i)), sv(long(W.stride_0())), sd(D == 0 ? 1L : long(D == 1 ? W.stride_2() : W.stride_1())) {}
+  KOKKOS_FORCEINLINE_FUNCTION double operator()(int v, int s) const { return p[v * sv + s * sd]; }
+#endif
+};
+
 // Reconstruct the state on one side of the face between cells -1 and 0 (offsets along D).
 // side = -1: from cell -1 (the face is its upper face); side = +1: from cell 0 (its lower face).
 // Near hydrostatic balance (z with gravity), p and T are reconstructed and n follows from the EOS:
 // p is extrapolated along the local hydrostatic profile (dp/dz = -n g_eff) and only its deviation
 // is limited, so a layer at rest in discrete equilibrium sees identical states on both sides of
 // every face (well balanced). Elsewhere it is plain MUSCL on (n, u, T, p).
-template <int D>
-KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int i, int side, const Granular& g,
-                                             Limiter lim, double gdz, bool wall = false) {
+// Force-inlined, like everything the face loop calls: an out-of-line reconstruct returned its state
+// through memory and kept the row loop from vectorising (it was 37% of the z kernel's samples).
+// With defer_eos, the EOS branch is only flagged (s.eos), not taken: the host z loop vectorises
+// the plain reconstruction and redoes the flagged faces (mesh rows, below).
+template <int D, Limiter lim, bool defer_eos = false>
+KOKKOS_FORCEINLINE_FUNCTION FaceState reconstruct(const Column<D>& w, int side, const Granular& g, double gdz,
+                                                  bool wall = false) {
   const int c = side < 0 ? -1 : 0;  // the cell the state comes from
   const double h = side < 0 ? 0.5 : -0.5;  // face offset from its centre, in cells
   FaceState s;
+  GRANHYDRO_UNROLL
   for (int m = 0; m < 3; ++m) {
-    const double um = at<D>(W, PVX + m, k, j, i, c - 1), u0 = at<D>(W, PVX + m, k, j, i, c),
-                 up = at<D>(W, PVX + m, k, j, i, c + 1);
+    const double um = w(PVX + m, c - 1), u0 = w(PVX + m, c),
+                 up = w(PVX + m, c + 1);
     s.u[m] = u0 + h * limited_slope(u0 - um, up - u0, lim);
   }
-  const double Tm = at<D>(W, PT, k, j, i, c - 1), T0 = at<D>(W, PT, k, j, i, c), Tp = at<D>(W, PT, k, j, i, c + 1);
+  const double Tm = w(PT, c - 1), T0 = w(PT, c), Tp = w(PT, c + 1);
   s.T = T0 + h * limited_slope(T0 - Tm, Tp - T0, lim);
-  const double nm = at<D>(W, PN, k, j, i, c - 1), n0 = at<D>(W, PN, k, j, i, c), np = at<D>(W, PN, k, j, i, c + 1);
-  const double pm = at<D>(W, PP, k, j, i, c - 1), p0 = at<D>(W, PP, k, j, i, c), pp = at<D>(W, PP, k, j, i, c + 1);
+  const double nm = w(PN, c - 1), n0 = w(PN, c), np = w(PN, c + 1);
+  const double pm = w(PP, c - 1), p0 = w(PP, c), pp = w(PP, c + 1);
   const double p_plain = p0 + h * limited_slope(p0 - pm, pp - p0, lim);
   double theta = 0.0, p_balanced = 0.0;
   if constexpr (D == 2) {
@@ -68,93 +105,176 @@ KOKKOS_INLINE_FUNCTION FaceState reconstruct(const Array4& W, int k, int j, int 
     const double r = hmax > 0.0 ? dmax(dabs(dm), dabs(dp)) / hmax : 1.0;
     theta = dmin(dmax((0.3 - r) / 0.2, 0.0), 1.0);
   }
-  if (theta == 0.0) {
-    // Plain MUSCL on (n, u, T, p), each limited on its own: no EOS evaluation per face (the cell
-    // values came from it), which halves the cost of the kernel. The flux stays exact for
-    // uniform states, so the scheme stays consistent and conservative.
-    s.n = n0 + h * limited_slope(n0 - nm, np - n0, lim);
-    s.p = p_plain;
-  } else {
+  // Plain MUSCL on (n, u, T, p), each limited on its own: no EOS evaluation per face (the cell
+  // values came from it), which halves the cost of the kernel. The flux stays exact for uniform
+  // states, so the scheme stays consistent and conservative. x and y faces take only this path,
+  // so their loop has no branch left.
+  s.n = n0 + h * limited_slope(n0 - nm, np - n0, lim);
+  s.p = p_plain;
+  s.eos = D == 2 && theta != 0.0 ? 1.0 : 0.0;
+  if (D == 2 && !defer_eos && theta != 0.0) {
     // An extrapolation below a quarter of the cell pressure means the pressure scale height is
     // not resolved: keep positivity there.
     s.p = dmax(theta * p_balanced + (1.0 - theta) * p_plain, 0.25 * p0);
-    s.n = g.density_from_pressure(s.p, s.T, n0);
+    // The cell's chi = p0/(n0 T0) starts the inversion without a pow.
+    s.n = g.density_from_pressure_near(s.p, s.T, n0, p0 / (n0 * T0));
     // n follows from separately limited p and T, so it is not bounded by its neighbours by
     // itself. Bound it by the two cells of the face (in discrete equilibrium it already lies
     // between them); this keeps the mass flux positivity-preserving. Wall faces carry no mass and
     // their outside cell is a mirror: only a loose bound there.
-    const double nn = at<D>(W, PN, k, j, i, side < 0 ? 0 : -1);  // the cell across the face
+    const double nn = w(PN, side < 0 ? 0 : -1);  // the cell across the face
     const double lo = wall ? 0.5 * n0 : dmin(n0, nn), hi = wall ? 2.0 * n0 : dmax(n0, nn);
     s.n = dmin(dmax(s.n, lo), hi);
   }
   // Wave-speed bound of the Riemann solver: the granular sound speed of the cell the state comes
   // from (Davis bounds then use both cells of the face).
-  s.c = at<D>(W, PC, k, j, i, c);
+  s.c = w(PC, c);
   return s;
 }
 
-template <int D>
-KOKKOS_INLINE_FUNCTION void riemann_flux(const FaceState& L, const FaceState& R, Riemann rs, double F[kNCons]) {
+// The solver is a template parameter, chosen once per launch. HLL picks its upwind or star flux
+// with selects, not branches: all three are cheap, the sign of the wave speeds is unpredictable
+// in a shock or at the layer's surface, and a branch-free body lets the face loop vectorise. The
+// selected value is bit for bit the one the branches gave.
+template <int D, Riemann rs>
+KOKKOS_FORCEINLINE_FUNCTION void riemann_flux(const FaceState& L, const FaceState& R, double F[kNCons]) {
   double FL[kNCons], FR[kNCons], UL[kNCons], UR[kNCons];
   physical_flux<D>(L, FL, UL);
   physical_flux<D>(R, FR, UR);
-  if (rs == Riemann::rusanov) {
+  if constexpr (rs == Riemann::rusanov) {
     const double S = dmax(dabs(L.u[D]) + L.c, dabs(R.u[D]) + R.c);
+    GRANHYDRO_UNROLL
     for (int v = 0; v < kNCons; ++v) F[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * S * (UR[v] - UL[v]);
-    return;
-  }
-  const double SL = dmin(L.u[D] - L.c, R.u[D] - R.c);
-  const double SR = dmax(L.u[D] + L.c, R.u[D] + R.c);
-  if (SL >= 0.0) {
-    for (int v = 0; v < kNCons; ++v) F[v] = FL[v];
-  } else if (SR <= 0.0) {
-    for (int v = 0; v < kNCons; ++v) F[v] = FR[v];
   } else {
-    const double inv = 1.0 / (SR - SL);
-    for (int v = 0; v < kNCons; ++v) F[v] = (SR * FL[v] - SL * FR[v] + SL * SR * (UR[v] - UL[v])) * inv;
+    const double SL = dmin(L.u[D] - L.c, R.u[D] - R.c);
+    const double SR = dmax(L.u[D] + L.c, R.u[D] + R.c);
+    const bool left = SL >= 0.0, right = SR <= 0.0;
+    // SR > SL always (sound speeds are positive); the guard only keeps a non-selected star flux finite
+    const double width = SR - SL;
+    const double inv = 1.0 / (width > 0.0 ? width : 1.0);
+    GRANHYDRO_UNROLL
+    for (int v = 0; v < kNCons; ++v) {
+      const double star = (SR * FL[v] - SL * FR[v] + SL * SR * (UR[v] - UL[v])) * inv;
+      F[v] = left ? FL[v] : (right ? FR[v] : star);
+    }
   }
 }
 
-template <int D>
+template <int D, Limiter lim, Riemann rs>
 struct InviscidFlux {
   Array4 W, F;
   Box faces;
   Granular g;
-  Limiter lim;
-  Riemann rs;
   double gdz;       // g_eff dz in z, 0 otherwise
   int kbot, ktop;   // array index of the plate and ceiling faces; -1 when periodic
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
-    double flux[kNCons];
-    if (D == 2 && (k == kbot || k == ktop)) {
+  // The flux through the face below the cell w points at. With defer_eos (never at a wall face),
+  // faces whose states need the EOS are only flagged (returns > 0), their flux left unfinished.
+  template <bool defer_eos = false>
+  KOKKOS_FORCEINLINE_FUNCTION double face_flux(const Column<D>& w, const int k, double flux[kNCons]) const {
+    if (D == 2 && !defer_eos && (k == kbot || k == ktop)) {
       // Wall face: the outside state mirrors the inside one (u_n reversed). The exact Riemann
       // fluxes of mass, energy and tangential momentum vanish there; the normal momentum flux is
       // the wall pressure, which includes the impact of incoming material and cannot be negative.
+      // (k is fixed along a row, so this branch never mispredicts.)
       const bool bottom = k == kbot;
-      FaceState in = reconstruct<D>(W, k, j, i, bottom ? +1 : -1, g, lim, gdz, true);
+      FaceState in = reconstruct<D, lim>(w, bottom ? +1 : -1, g, gdz, true);
       FaceState out = in;
       out.u[2] = -in.u[2];
-      riemann_flux<D>(bottom ? out : in, bottom ? in : out, rs, flux);
-      for (int v = 0; v < kNCons; ++v) F(v, k, j, i) = 0.0;
-      F(IMZ, k, j, i) = dmax(flux[IMZ], 0.0);
-      return;
+      double wall[kNCons];
+      riemann_flux<D, rs>(bottom ? out : in, bottom ? in : out, wall);
+      GRANHYDRO_UNROLL
+      for (int v = 0; v < kNCons; ++v) flux[v] = 0.0;
+      flux[IMZ] = dmax(wall[IMZ], 0.0);
+      return 0.0;
     }
-    const FaceState L = reconstruct<D>(W, k, j, i, -1, g, lim, gdz);
-    const FaceState R = reconstruct<D>(W, k, j, i, +1, g, lim, gdz);
-    riemann_flux<D>(L, R, rs, flux);
+    const FaceState L = reconstruct<D, lim, defer_eos>(w, -1, g, gdz);
+    const FaceState R = reconstruct<D, lim, defer_eos>(w, +1, g, gdz);
+    riemann_flux<D, rs>(L, R, flux);
+    return L.eos + R.eos;
+  }
+
+  // Device backends: one face per thread.
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
+    double flux[kNCons];
+    face_flux(Column<D>(W, k, j, i), k, flux);
+    GRANHYDRO_UNROLL
     for (int v = 0; v < kNCons; ++v) F(v, k, j, i) = flux[v];
+  }
+
+  // Host backends: a row of faces from row pointers, so that every access is affine in i and the
+  // loop carries no dependence (each face writes only its own fluxes). x and y rows vectorise as
+  // they are. In z, the EOS inversion (a loop with pows) would keep the whole row scalar: so each
+  // chunk of a row is first done with the plain reconstruction, vectorised, flagging the faces
+  // whose states need the EOS, and only those are then redone in full. Wall rows stay scalar.
+  KOKKOS_FORCEINLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1) const {
+#if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
+    for (int i = i0; i < i1; ++i) (*this)(k, j, i);
+#else
+    const Column<D> w0(W, k, j, 0);
+    double* const f0 = &F(0, k, j, 0);
+    const long fv = long(F.stride_0());
+    if constexpr (D == 2) {
+      if (k == kbot || k == ktop) {
+        for (int i = i0; i < i1; ++i) store(w0, f0, fv, k, i);
+        return;
+      }
+      // A local copy of the kernel: the stores to f0 cannot alias it, so gdz and the model's
+      // parameters stay in registers (read through this, the compiler reloads them every face).
+      const InviscidFlux self = *this;
+      constexpr int kChunk = 64;
+      for (int c0 = i0; c0 < i1; c0 += kChunk) {
+        const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
+        double redo[kChunk];  // 1 where the face must be redone (double: one element size in the loop)
+        GRANHYDRO_FACE_LOOP
+        for (int i = c0; i < c1; ++i) {
+          Column<D> w = w0;
+          w.p += i;
+          double flux[kNCons];
+          redo[i - c0] = self.template face_flux<true>(w, k, flux);
+          GRANHYDRO_UNROLL
+          for (int v = 0; v < kNCons; ++v) f0[v * fv + i] = flux[v];
+        }
+        for (int i = c0; i < c1; ++i)
+          if (redo[i - c0] != 0.0) store(w0, f0, fv, k, i);
+      }
+    } else {
+      GRANHYDRO_FACE_LOOP
+      for (int i = i0; i < i1; ++i) store(w0, f0, fv, k, i);
+    }
+#endif
+  }
+
+  // The complete flux of face i of a row into the row's flux arrays.
+  KOKKOS_FORCEINLINE_FUNCTION void store(const Column<D>& w0, double* const f0, const long fv, const int k,
+                                         const int i) const {
+    Column<D> w = w0;
+    w.p += i;
+    double flux[kNCons];
+    face_flux(w, k, flux);
+    GRANHYDRO_UNROLL
+    for (int v = 0; v < kNCons; ++v) f0[v * fv + i] = flux[v];
   }
 };
 
-template <int D>
+template <int D, Limiter lim, Riemann rs>
 void launch_inviscid(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
   const bool walls = D == 2 && p.z_walls;
-  InviscidFlux<D> k{f.W, f.F[D], gr.faces(D), p.granular, p.limiter, p.riemann,
-                    D == 2 ? p.g_eff * gr.dz : 0.0, walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1};
+  InviscidFlux<D, lim, rs> k{f.W, f.F[D], gr.faces(D), p.granular,
+                             D == 2 ? p.g_eff * gr.dz : 0.0, walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1};
   const char* names[3] = {"inviscid_flux_x", "inviscid_flux_y", "inviscid_flux_z"};
-  for_each_cell(names[D], k.faces, k);
+  for_each_row(names[D], k.faces, k);
+}
+
+// Limiter and solver become template parameters here, once per launch (AthenaK's dispatch).
+template <int D>
+void launch_inviscid(const Fields& f, const FluxParams& p) {
+  const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
+  if (mc && hll) launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p);
+  else if (mc) launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p);
+  else if (hll) launch_inviscid<D, Limiter::minmod, Riemann::hll>(f, p);
+  else launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p);
 }
 
 }  // namespace

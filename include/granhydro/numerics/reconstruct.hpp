@@ -10,7 +10,7 @@ namespace granhydro {
 // Written without data-dependent branches (selects compile to masks/cmov): the signs of the
 // differences are unpredictable in a shock or a noisy layer, and mispredictions dominated the
 // flux kernel's cost on CPUs.
-KOKKOS_INLINE_FUNCTION double limited_slope(double dm, double dp, Limiter lim) {
+KOKKOS_FORCEINLINE_FUNCTION double limited_slope(double dm, double dp, Limiter lim) {
   const double am = dabs(dm), ap = dabs(dp);
   const double same = dm * dp > 0.0 ? 1.0 : 0.0;  // 0 at an extremum
   const double s = dm > 0.0 ? same : -same;
