@@ -25,6 +25,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_mass_fraction.cpp
   unit/test_memory.cpp
   unit/test_loops.cpp
+  unit/test_primitives.cpp
 )
 
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/positivity.hpp"
 
 namespace granhydro {
@@ -13,10 +14,83 @@ struct ConsToPrim {
   Granular g;
   double n_floor, T_floor, vol;
 
+  // Host backends: one (k, j) row per iteration, so no index is decoded per cell (two 64-bit
+  // divisions per cell were a third of this kernel) and the counters are summed in registers.
+  // Device backends: one flat index per cell (coalesced), as in mesh/loops.hpp.
   KOKKOS_INLINE_FUNCTION void operator()(const long idx, double& nu_cells, double& mass, double& T_cells,
                                          double& energy, double& cap, double& bad) const {
-    int k, j, i;
-    box.index(idx, k, j, i);
+    if constexpr (kHostLoops) {
+      const int r = int(idx), j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+      double c[6] = {0, 0, 0, 0, 0, 0};
+      row(k, j, c);
+      nu_cells += c[0]; mass += c[1]; T_cells += c[2]; energy += c[3]; cap += c[4]; bad += c[5];
+    } else {
+      int k, j, i;
+      box.index(idx, k, j, i);
+      cell(k, j, i, nu_cells, mass, T_cells, energy, cap, bad);
+    }
+  }
+
+  // A row on a host backend, in chunks and in four loops, so that the two loops doing the work
+  // vectorise: (1) flag the cells that need a floor, are bad or lie past the cap; (2) the pow of
+  // g0 for every cell (a library call, scalar); (3) primitives and cell_eos_below_cap from it,
+  // vectorised; (4) the flagged cells again through cell(), which applies floors and counts.
+  // (3) gives bit for bit what cell() gives for the cells it keeps.
+  KOKKOS_FORCEINLINE_FUNCTION void row(const int k, const int j, double c[6]) const {
+#if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
+    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
+#else
+    const ConsToPrim self = *this;  // stores to W cannot alias a local: parameters stay in registers
+    const long su = long(U.stride_0()), sw = long(W.stride_0());
+    double* const u = &U(0, k, j, 0);
+    double* const w = &W(0, k, j, 0);
+    const int i0 = box.i0, i1 = box.i0 + box.ni;
+    constexpr int kChunk = 64;
+    for (int c0 = i0; c0 < i1; c0 += kChunk) {
+      const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
+      double nu[kChunk], x[kChunk], special[kChunk];
+      GRANHYDRO_IVDEP
+      for (int i = c0; i < c1; ++i) {
+        const double n = u[i], mx = u[su + i], my = u[2 * su + i], mz = u[3 * su + i], E = u[4 * su + i];
+        // x - x == 0 exactly when x is finite (is_finite without its &&), and & rather than &&:
+        // no branches, so the loop stays vectorisable
+        const bool finite = (n - n == 0.0) & (mx - mx == 0.0) & (my - my == 0.0) & (mz - mz == 0.0) & (E - E == 0.0);
+        const double inv_n = 1.0 / n;
+        const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
+        const double T = (E - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
+        const double v = self.g.volume_fraction(n);
+        const bool plain = finite & (n > 0.0) & !(n < self.n_floor) & (T >= self.T_floor) & !(v > self.g.nu_cap);
+        special[i - c0] = plain ? 0.0 : 1.0;
+        nu[i - c0] = plain ? v : 0.5 * self.g.nu_cap;  // a harmless argument for the pow
+      }
+      for (int i = c0; i < c1; ++i) x[i - c0] = self.g.g0_power(nu[i - c0]);
+      GRANHYDRO_IVDEP
+      for (int i = c0; i < c1; ++i) {
+        const double n = u[i];
+        const double inv_n = 1.0 / n;
+        const double ux = u[su + i] * inv_n, uy = u[2 * su + i] * inv_n, uz = u[3 * su + i] * inv_n;
+        const double T = (u[4 * su + i] - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
+        const CellEos q = self.g.cell_eos_below_cap(n, T, x[i - c0]);
+        w[PN * sw + i] = n;
+        w[PVX * sw + i] = ux;
+        w[PVY * sw + i] = uy;
+        w[PVZ * sw + i] = uz;
+        w[PT * sw + i] = T;
+        w[PP * sw + i] = q.p;
+        w[PC * sw + i] = q.c;
+        w[PMU * sw + i] = q.mu;
+        w[PLAM * sw + i] = q.lambda;
+        w[PKAP * sw + i] = q.kappa;
+        w[PGAM * sw + i] = q.gamma;
+      }
+      for (int i = c0; i < c1; ++i)
+        if (special[i - c0] != 0.0) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
+    }
+#endif
+  }
+
+  KOKKOS_FORCEINLINE_FUNCTION void cell(const int k, const int j, const int i, double& nu_cells, double& mass,
+                                        double& T_cells, double& energy, double& cap, double& bad) const {
     double n = U(IDN, k, j, i);
     const double mx = U(IMX, k, j, i), my = U(IMY, k, j, i), mz = U(IMZ, k, j, i);
     double E = U(IEN, k, j, i);
@@ -39,9 +113,11 @@ struct ConsToPrim {
       E *= s;
       U(IEN, k, j, i) = E;
     }
-    const double ux = U(IMX, k, j, i) / n, uy = U(IMY, k, j, i) / n, uz = U(IMZ, k, j, i) / n;
+    // one division for the four quotients by n (they change at round-off only)
+    const double inv_n = 1.0 / n;
+    const double ux = U(IMX, k, j, i) * inv_n, uy = U(IMY, k, j, i) * inv_n, uz = U(IMZ, k, j, i) * inv_n;
     const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
-    double T = (E - ekin) / (1.5 * n);
+    double T = (E - ekin) * ((2.0 / 3.0) * inv_n);
     if (!(T >= T_floor)) {
       T_cells += 1.0;
       const double Enew = ekin + 1.5 * n * T_floor;
@@ -50,20 +126,18 @@ struct ConsToPrim {
       U(IEN, k, j, i) = Enew;
     }
     if (g.volume_fraction(n) > g.nu_cap) cap += 1.0;
-    double p, c;
-    const double g0 = g.pressure_and_sound_speed(n, T, p, c);
-    const Transport t = g.transport_given_g0(n, T, g0);
+    const CellEos q = g.cell_eos(n, T);  // p, c, mu, lambda, kappa, gamma from one g0
     W(PN, k, j, i) = n;
     W(PVX, k, j, i) = ux;
     W(PVY, k, j, i) = uy;
     W(PVZ, k, j, i) = uz;
     W(PT, k, j, i) = T;
-    W(PP, k, j, i) = p;
-    W(PC, k, j, i) = c;
-    W(PMU, k, j, i) = t.mu;
-    W(PLAM, k, j, i) = t.lambda;
-    W(PKAP, k, j, i) = t.kappa;
-    W(PGAM, k, j, i) = g.collisional_loss_given_g0(n, T, g0);
+    W(PP, k, j, i) = q.p;
+    W(PC, k, j, i) = q.c;
+    W(PMU, k, j, i) = q.mu;
+    W(PLAM, k, j, i) = q.lambda;
+    W(PKAP, k, j, i) = q.kappa;
+    W(PGAM, k, j, i) = q.gamma;
   }
 };
 
@@ -73,7 +147,8 @@ FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorCo
   const Box box = f.grid.interior();
   ConsToPrim kernel{f.U, f.W, box, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume()};
   FloorReport r;
-  Kokkos::parallel_reduce("primitives", Policy(0, box.size()), kernel, r.nu_floor_cells,
+  const long n = kHostLoops ? long(box.nj) * box.nk : box.size();
+  Kokkos::parallel_reduce("primitives", Policy(0, n), kernel, r.nu_floor_cells,
                           r.mass_added, r.T_floor_cells, r.energy_added, r.cap_cells, r.bad_cells);
   return r;
 }

@@ -205,19 +205,25 @@ struct Granular {
   // their reciprocals, which the compiler hoists out of the cell loop; 1/g0 = 1 - x below the cap.
   // Agrees with the separate functions to round-off (unit test: 1e-13 relative).
   KOKKOS_INLINE_FUNCTION CellEos cell_eos(double n, double T) const {
-    const double vf = (kPi / 6.0) * sigma * sigma * sigma;  // nu per particle density
     const double nu = volume_fraction(n);
-    const double a = g0_exponent();
-    double g, dg, inv_g;
-    if (nu > 0.0 && nu <= nu_cap) {
-      const double x = kmath::pow(nu * (1.0 / nu_max), a);
-      inv_g = 1.0 - x;
-      g = 1.0 / inv_g;
-      dg = a * ((1.0 / n) * (1.0 / vf)) * g * (g - 1.0);  // (a/nu) g (g - 1)
-    } else {
-      g0_and_slope(nu, g, dg);
-      inv_g = 1.0 / g;
-    }
+    if (nu > 0.0 && nu <= nu_cap) return cell_eos_below_cap(n, T, g0_power(nu));
+    double g, dg;
+    g0_and_slope(nu, g, dg);
+    return cell_eos_given_g0(n, T, g, dg, 1.0 / g);
+  }
+  // x = (nu/nu_max)^a, the one pow of g0 = 1/(1 - x); the primitives kernel takes these for a
+  // row in a loop of their own, so the rest of the row vectorises.
+  KOKKOS_INLINE_FUNCTION double g0_power(double nu) const { return kmath::pow(nu * (1.0 / nu_max), g0_exponent()); }
+  // cell_eos for 0 < nu <= nu_cap, given x = g0_power(nu).
+  KOKKOS_INLINE_FUNCTION CellEos cell_eos_below_cap(double n, double T, double x) const {
+    const double vf = (kPi / 6.0) * sigma * sigma * sigma;  // nu per particle density
+    const double inv_g = 1.0 - x, g = 1.0 / inv_g;
+    const double dg = g0_exponent() * ((1.0 / n) * (1.0 / vf)) * g * (g - 1.0);  // (a/nu) g (g - 1)
+    return cell_eos_given_g0(n, T, g, dg, inv_g);
+  }
+  KOKKOS_INLINE_FUNCTION CellEos cell_eos_given_g0(double n, double T, double g, double dg, double inv_g) const {
+    const double vf = (kPi / 6.0) * sigma * sigma * sigma;
+    const double nu = volume_fraction(n);
     const double e2 = 2.0 * (1.0 + e);
     const double ch = 1.0 + e2 * nu * g, dch = e2 * (g + nu * dg);
     const double Tp = dmax(T, 0.0), sqT = kmath::sqrt(Tp);
