@@ -38,6 +38,40 @@ endif()
 find_package(Kokkos 3.4 REQUIRED)
 message(STATUS "granhydro: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${Kokkos_DEVICES}")
 
+# Native code generation. -march=native lets the compiler use every instruction of the CPU that
+# builds (AVX2/AVX-512, FMA): measured faster here (docs/performance.md, "Kernels after issue 8"),
+# but the binary may not start on an older CPU. So it is the default of a local build only:
+# packages and shared installs pass -DGRANHYDRO_NATIVE=OFF (portable x86-64), and it defaults OFF
+# when cross-compiling, for a GPU Kokkos (nvcc_wrapper), when the Kokkos build already names a CPU
+# (Kokkos_ARCH_*, which adds its own -march to Kokkos::kokkos), or when the compiler lacks it.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native GRANHYDRO_HAS_MARCH_NATIVE)
+set(_native_default OFF)
+if(GRANHYDRO_HAS_MARCH_NATIVE AND NOT CMAKE_CROSSCOMPILING AND NOT Kokkos_ARCH
+   AND NOT "CUDA" IN_LIST Kokkos_DEVICES AND NOT "HIP" IN_LIST Kokkos_DEVICES)
+  set(_native_default ON)
+endif()
+option(GRANHYDRO_NATIVE "Compile for the building CPU (-march=native); OFF for portable packages" ${_native_default})
+if(GRANHYDRO_NATIVE)
+  if(NOT GRANHYDRO_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "GRANHYDRO_NATIVE=ON, but ${CMAKE_CXX_COMPILER} does not accept -march=native")
+  endif()
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+endif()
+message(STATUS "granhydro: native code generation (GRANHYDRO_NATIVE) ${GRANHYDRO_NATIVE}")
+# Two code-generation flags for the host compiler, neither changing a result:
+# -fno-math-errno: sqrt never sets errno; otherwise gcc guards every sqrt with a branch to the
+#   library call (for errno on a negative argument), which keeps the primitives kernel from
+#   vectorising. granhydro never reads errno after a math function.
+# -ffp-contract=off: no a*b+c fused into an FMA behind the code's back (g++ does it by default,
+#   in C++ even under -std=c++17, once -march allows FMA). Then a vectorised loop and its scalar
+#   remainder, or a native and a portable build, round identically: the primitives kernel's fast
+#   path and its per-cell path must agree bit for bit, or a restarted run drifts from the
+#   continuous one (Restart.TwoNStepsEqualNPlusRestartPlusN).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT "CUDA" IN_LIST Kokkos_DEVICES AND NOT "HIP" IN_LIST Kokkos_DEVICES)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno> $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+endif()
+
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 
