@@ -75,6 +75,7 @@ void BM_InviscidFlux(benchmark::State& st) {
   report(st, s.grid().cells(), 8.0 * (6 + kNCons));  // reads n, u, T, p; writes 5 fluxes
 }
 BENCHMARK(BM_InviscidFlux<0>)->Name("BM_InviscidFlux_x")->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InviscidFlux<1>)->Name("BM_InviscidFlux_y")->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InviscidFlux<2>)->Name("BM_InviscidFlux_z")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 template <int D>
