@@ -58,7 +58,7 @@ struct Column {
   const double* p;
   long sv, sd;
   KOKKOS_FORCEINLINE_FUNCTION Column(const Array4& W, int k, int j, int i)
-      : p(&W(0, k, j, i)), sv(long(W.stride_0())), sd(D == 0 ? 1L : long(D == 1 ? W.stride_2() : W.stride_1())) {}
+      : p(&W(0, k, j, i)), sv(long(W.stride(0))), sd(D == 0 ? 1L : long(D == 1 ? W.stride(2) : W.stride(1))) {}
   KOKKOS_FORCEINLINE_FUNCTION double operator()(int v, int s) const { return p[v * sv + s * sd]; }
 #endif
 };
@@ -213,7 +213,7 @@ struct InviscidFlux {
 #else
     const Column<D> w0(W, k, j, 0);
     double* const f0 = &F(0, k, j, 0);
-    const long fv = long(F.stride_0());
+    const long fv = long(F.stride(0));
     if constexpr (D == 2) {
       if (k == kbot || k == ktop) {
         for (int i = i0; i < i1; ++i) store(w0, f0, fv, k, i);

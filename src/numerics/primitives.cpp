@@ -41,7 +41,7 @@ struct ConsToPrim {
     for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
 #else
     const ConsToPrim self = *this;  // stores to W cannot alias a local: parameters stay in registers
-    const long su = long(U.stride_0()), sw = long(W.stride_0());
+    const long su = long(U.stride(0)), sw = long(W.stride(0));
     double* const u = &U(0, k, j, 0);
     double* const w = &W(0, k, j, 0);
     const int i0 = box.i0, i1 = box.i0 + box.ni;
