@@ -62,14 +62,14 @@ MemoryEstimate estimate_memory(const SimConfig& c, bool restart) {
   const bool snapshots = c.output.snapshot_phase > 0 || c.output.snapshot_steps > 0;
   const double ncons = int(kNCons), nprim = int(kNPrim);
   double init = ncons * ghosted, ckpt = 3.0 * ncons * cells, snap = snapshots ? 27.0 * cells : 0.0;
-  if (!kHostLoops) {
+  if (!kHostMemory) {
     ckpt += ncons * ghosted;
     if (snapshots) snap += nprim * ghosted;
   }
   const double peak = std::fmax(init, std::fmax(ckpt, snap));
   const double held = restart ? ncons * cells : 0.0;  // the checkpoint read at start, kept for the run
   m.host = w * (peak + held);
-  m.total = m.host + (kHostLoops ? m.fields : 0.0);
+  m.total = m.host + (kHostMemory ? m.fields : 0.0);
   return m;
 }
 

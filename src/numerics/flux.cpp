@@ -277,17 +277,25 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
   else launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p);
 }
 
-// The z faces of the plate and the ceiling only: two layers of faces.
+// The z faces of the plate and the ceiling only: two layers of faces, one face per iteration.
+template <Limiter lim, Riemann rs>
 void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
-  InviscidFlux<2> k{f.W, f.F[2], gr.faces(2), p.granular, p.limiter, p.riemann, p.g_eff * gr.dz, gr.gz,
-                    gr.gz + gr.nz};
+  const InviscidFlux<2, lim, rs> k{f.W, f.F[2], gr.faces(2), p.granular, p.g_eff * gr.dz, gr.gz, gr.gz + gr.nz};
   for (const int kf : {gr.gz, gr.gz + gr.nz}) {
     Box b = gr.faces(2);
     b.k0 = kf;
     b.nk = 1;
     for_each_cell("inviscid_wall_flux", b, k);
   }
+}
+
+void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
+  const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
+  if (mc && hll) launch_inviscid_walls<Limiter::mc, Riemann::hll>(f, p);
+  else if (mc) launch_inviscid_walls<Limiter::mc, Riemann::rusanov>(f, p);
+  else if (hll) launch_inviscid_walls<Limiter::minmod, Riemann::hll>(f, p);
+  else launch_inviscid_walls<Limiter::minmod, Riemann::rusanov>(f, p);
 }
 
 }  // namespace
