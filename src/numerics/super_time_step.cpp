@@ -139,15 +139,16 @@ struct Rkl2Stage {
     const double mx = stage(IMX, k, j, i, rate(IMX, k, j, i)), my = stage(IMY, k, j, i, rate(IMY, k, j, i)),
                  mz = stage(IMZ, k, j, i, rate(IMZ, k, j, i));
     double E = stage(IEN, k, j, i, rate(IEN, k, j, i));
-    // Admissible: finite and a positive internal energy (n > 0 is unchanged). An inadmissible
-    // candidate is not written (the driver retakes the step).
+    // A non-finite candidate is not written (the driver retakes the step). n > 0 is unchanged.
     const double inv_n = 1.0 / n;
     const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
     const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
     const double eint = E - ekin;
-    const bool ok = eint > 0.0 && is_finite(eint) && is_finite(ekin);
+    const bool ok = is_finite(eint) && is_finite(ekin);
     flagged += ok ? 0.0 : 1.0;
-    // The temperature floor, counted
+    // The temperature floor, counted: it also catches an internal energy <= 0, which a cell near
+    // T = 0 can reach at any dt (the stress work through its faces and the change of its own
+    // kinetic energy balance only to O(dt)); retaking the step would not help there.
     const double T_raw = eint * (2.0 / 3.0) * inv_n;
     const bool floor = ok && !(T_raw >= T_floor);
     const double E_floor = ekin + 1.5 * n * T_floor;

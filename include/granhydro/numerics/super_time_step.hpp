@@ -14,10 +14,10 @@
 // and U(tau) = Y_s. It is second order for any s >= 2 and stable for tau up to (s^2 + s - 2)/4
 // times the forward-Euler limit of M, so the stage count grows only as the square root of the
 // ratio of tau to that limit. Mass is untouched (no mass flux), momentum and energy change only by
-// face fluxes (conservative, like every stage), so n > 0 holds through the stages; a stage that
-// would leave the internal energy <= 0 is not written and reported, and the driver retakes the
-// step with half the dt. Floors raised inside the stages are counted with the weight that carries
-// them into Y_s (rkl2_survival).
+// face fluxes (conservative, like every stage), so n > 0 holds through the stages. The internal
+// energy is held at the temperature floor (counted, its energy with the weight that carries Y_j
+// into Y_s: rkl2_survival); a non-finite stage is not written and reported, and the driver
+// retakes the step with half the dt.
 //
 // C: at fixed n and u the loss gives dT/dt = -r T^{3/2}, r = (2/(3n)) gamma(n, 1) (g0 depends on n
 // only), solved exactly: T(tau) = T / (1 + r sqrt(T) tau / 2)^2. Exact, so it is positive for any
@@ -60,10 +60,11 @@ class Rkl2Combination {
 // Y_prev): the three states rotate through two arrays and U0, with no copy. Stage 1 (where
 // Y_prev is Y_0 = U0: its content is not read) also stores M(Y_0) in Fields::M0. The interior
 // primitives W follow without an EOS evaluation (n, hence g0, is fixed: p, c, the transport
-// coefficients and gamma scale with powers of T), with the temperature floor applied and counted;
-// the ghosts are left to the caller. A cell whose candidate is inadmissible is left unwritten.
+// coefficients and gamma scale with powers of T), with the temperature floor applied and counted
+// (an internal energy <= 0 included); the ghosts are left to the caller. A cell whose candidate is
+// not finite is left unwritten.
 struct Rkl2StageReport {
-  double inadmissible = 0;   // cells left unwritten (the step must be retaken)
+  double inadmissible = 0;   // non-finite cells left unwritten (the step must be retaken)
   double T_floor_cells = 0;  // cells raised to the temperature floor
   double energy_added = 0;   // the energy that added (in Y_j; weigh it with rkl2_survival)
 };
