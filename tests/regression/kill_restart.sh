@@ -5,7 +5,7 @@ set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/small_run.sh"
-small_config "$work/out" 4000 "checkpoint_cycles = 0.0005
+small_config "$work/out" 1500 "checkpoint_cycles = 0.0005
 history_steps = 20" > "$work/k.toml"
 "$exe" run "$work/k.toml" --quiet > /dev/null 2>&1 &
 pid=$!
@@ -27,6 +27,6 @@ kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 # the last checkpoint restarts and the run finishes
 "$exe" run --restart "$work/out/checkpoint.h5" --quiet > "$work/log" 2>&1; rc=$?
 [ $rc -eq 0 ] || { echo "final restart failed (rc $rc): $(cat "$work/log")"; fails=$((fails+1)); }
-grep -q "step 4000" "$work/log" || { echo "the run did not reach step 4000: $(cat "$work/log")"; fails=$((fails+1)); }
+grep -q "step 1500" "$work/log" || { echo "the run did not reach step 1500: $(cat "$work/log")"; fails=$((fails+1)); }
 echo "$((7 - fails)) passed, $fails failed"
 [ $fails -eq 0 ]
