@@ -13,12 +13,12 @@ bool Simulation::try_split_step(double dt, Counters& tally) {
   const double half = 0.5 * dt;
   double plate_p = 0, ceiling_p = 0, plate_h = 0, ceiling_h = 0;
   int stages = 0;
-  collisional_cooling_substep(t_, half, tally);
+  collisional_cooling_substep(t_, half, tally, true);
   if (!parabolic_substep(t_, half, true, tally, plate_p, ceiling_p, stages)) return false;
   if (!hyperbolic_step(dt, tally, plate_h, ceiling_h)) return false;
   refresh_primitives(t_ + dt, tally, 1.0);
   if (!parabolic_substep(t_ + dt, half, false, tally, plate_p, ceiling_p, stages)) return false;
-  collisional_cooling_substep(t_ + dt, half, tally);  // step() then recomputes W from U
+  collisional_cooling_substep(t_ + dt, half, tally, false);  // step() recomputes W and its ghosts
   // Force = impulse / dt: each parabolic half step covers dt/2 of it.
   diag_.plate_force = plate_h + 0.5 * plate_p;
   diag_.ceiling_force = ceiling_h + 0.5 * ceiling_p;
@@ -26,7 +26,7 @@ bool Simulation::try_split_step(double dt, Counters& tally) {
   return true;
 }
 
-void Simulation::collisional_cooling_substep(double t, double tau, Counters& tally) {
+void Simulation::collisional_cooling_substep(double t, double tau, Counters& tally, bool ghosts) {
   if (!cfg_.numerics.collisional_loss) return;
   Rkl2StageReport r;
   {
@@ -36,7 +36,7 @@ void Simulation::collisional_cooling_substep(double t, double tau, Counters& tal
   // Cooling keeps T > 0; a cell it takes below the floor is raised to it, counted.
   tally.T_floor_cells += r.T_floor_cells;
   tally.energy_added += r.energy_added;
-  fill_ghosts(t);
+  if (ghosts) fill_ghosts(t);
 }
 
 bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counters& tally, double& plate,

@@ -64,36 +64,6 @@ void Rkl2Combination::add(int j, double w) {
 
 namespace {
 
-// The walk of mesh/loops.hpp (one (k, j) row per iteration on the host, i contiguous; one index
-// per cell on a device) for a kernel with cell(k, j, i, a, b, c) that sums three things.
-template <class Kernel>
-struct Sum3Walk {
-  Kernel kernel;
-  Box box;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& a, double& b, double& c) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    double sa = 0, sb = 0, sc = 0;
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) kernel.cell(k, j, i, sa, sb, sc);
-    a += sa;
-    b += sb;
-    c += sc;
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& a, double& b, double& c) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    kernel.cell(k, j, i, a, b, c);
-  }
-};
-
-template <class Kernel>
-void sum3_each_cell(const char* name, const Box& box, const Kernel& kernel, double& a, double& b, double& c) {
-  const Sum3Walk<Kernel> walk{kernel, box};
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), walk, a, b, c);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
-}
-
 // W of a cell whose T changed at fixed n (so fixed g0): p scales with T, c, mu, lambda and kappa
 // with sqrt(T), gamma with T^{3/2}. No EOS evaluation.
 KOKKOS_INLINE_FUNCTION void rescale_to_temperature(const Array4& W, int k, int j, int i, double T) {

@@ -53,11 +53,6 @@ struct Limits {
 
 }  // namespace
 
-double StepLimits::dt(double cfl, double cfl_diffusive, double positivity_cfl) const {
-  const double diff = dmin(dmin(viscous, thermal), cooling);
-  return dmin(dmin(cfl * acoustic, cfl_diffusive * diff), positivity_cfl * positivity);
-}
-
 StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss, bool split) {
   const Grid& gr = f.grid;
   const double ix = gr.active(0) ? 1.0 / gr.dx : 0.0, iy = gr.active(1) ? 1.0 / gr.dy : 0.0,

@@ -115,7 +115,7 @@ class Simulation {
   // first_half: the step's opening half, whose limits are those dt was chosen with.
   bool parabolic_substep(double t, double tau, bool first_half, Counters& tally, double& plate, double& ceiling,
                          int& stages);
-  void collisional_cooling_substep(double t, double tau, Counters& tally);
+  void collisional_cooling_substep(double t, double tau, Counters& tally, bool ghosts);
   // dt from the limits and the caps, and what bound it.
   double choose_dt(double dt_cap, double& dt_free);
   [[noreturn]] void fail_bad_state(const char* where);

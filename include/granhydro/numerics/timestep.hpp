@@ -13,8 +13,6 @@ struct StepLimits {
   // 1 / sum_d max_cells (|u_d| + c)/dx_d: the first-order fallback is positivity-preserving for
   // dt up to this (numerics/positivity). It binds only in 2D/3D when cfl > 1/dims.
   double positivity = 1e300;
-  // dt = min(cfl * acoustic, cfl_diffusive * min(viscous, thermal, cooling), positivity_cfl * positivity)
-  double dt(double cfl, double cfl_diffusive, double positivity_cfl = 1.0) const;
 };
 
 // transport/loss off: those limits stay at 1e300. split (RKL2): viscous and thermal are the
