@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "granhydro/driver/simulation.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"

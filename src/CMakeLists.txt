@@ -18,7 +18,7 @@ set(GRANHYDRO_CORE_SOURCES
   driver/simulation.cpp
   driver/split_step.cpp
   version_info.cpp
-  io/config_file.cpp
+  config/config_file.cpp
   io/snapshot.cpp
   io/checkpoint.cpp
   io/hdf5_util.cpp

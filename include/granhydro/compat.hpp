@@ -3,6 +3,8 @@
 // Everything else in granhydro uses the spelling common to both.
 #include <Kokkos_Core.hpp>
 
+#include "granhydro/constants.hpp"  // kPi (Kokkos::numbers::pi is 5.x only)
+
 // Kokkos 3.4 defines only KOKKOS_VERSION (MMmmpp); KOKKOS_VERSION_MAJOR would read as 0 in #if.
 #define GRANHYDRO_KOKKOS_MAJOR (KOKKOS_VERSION / 10000)
 
@@ -47,9 +49,6 @@ using Policy = Kokkos::RangePolicy<ExecSpace>;
 #else
 #define GRANHYDRO_IVDEP
 #endif
-
-// Kokkos::numbers::pi is 5.x only.
-constexpr double kPi = 3.14159265358979323846;
 
 // HostMirror was removed in 5.2; host_mirror_type exists in both.
 template <class View>

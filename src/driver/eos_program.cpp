@@ -7,7 +7,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/physics/eos_table.hpp"
 
 namespace fs = std::filesystem;

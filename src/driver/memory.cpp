@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/mesh/loops.hpp"
 

@@ -14,7 +14,7 @@
 #include "granhydro/driver/memory.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/io/checkpoint.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/io/cycle_log.hpp"
 #include "granhydro/io/history.hpp"
 #include "granhydro/io/snapshot.hpp"
@@ -233,7 +233,7 @@ class Runner {
     m.phase = m.cycle - std::floor(m.cycle);
     m.plate_z = p.height(m.time);
     m.plate_v = p.velocity(m.time);
-    m.g_eff = p.g > 0 ? p.g_eff(m.time) : 0.0;
+    m.g_eff = p.gravity(m.time);
     m.config = to_toml(cfg_);
     m.version = version_string();
     return m;

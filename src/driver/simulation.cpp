@@ -31,7 +31,7 @@ Simulation::Simulation(const SimConfig& cfg)
 void Simulation::fill_ghosts(double t) {
   KernelTimes::Scope s(times_, "boundaries");
   halo_->exchange(fields_.W);
-  const double g_eff = plate_.g > 0 ? plate_.g_eff(t) : 0.0;
+  const double g_eff = plate_.gravity(t);
   if (!cfg_.grid.periodic_z) fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, g_eff);
 }
 
@@ -65,7 +65,7 @@ void Simulation::fail_bad_state(const char* where) {
 bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight,
                                 Counters& tally, double& plate, double& ceiling) {
   const NumericsConfig& nc = cfg_.numerics;
-  const double g_eff = plate_.g > 0 ? plate_.g_eff(t_stage) : 0.0;
+  const double g_eff = plate_.gravity(t_stage);
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
   const bool loss = nc.collisional_loss && !split_;  // split: integrated exactly, apart
   for (int d = 0; d < 3; ++d) {

@@ -58,7 +58,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     KernelTimes::Scope sc(times_, "update");
     Kokkos::deep_copy(fields_.U0, fields_.U);  // Y_0
   }
-  const double g_eff = plate_.g > 0 ? plate_.g_eff(t) : 0.0;
+  const double g_eff = plate_.gravity(t);
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
   fp.add_to_inviscid = false;
   const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 
 int main(int argc, char** argv) {
   const std::string md = granhydro::config_reference_markdown();

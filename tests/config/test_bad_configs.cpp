@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "config_test_paths.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 
 #include "granhydro/driver/eos_program.hpp"
 #include "granhydro/driver/simulation.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 
 using namespace granhydro;
 
@@ -54,7 +54,7 @@ std::map<std::string, double> solver_values(SimConfig c, double nu, double T) {
   c.init.profile = InitProfile::uniform;
   c.init.perturbation = 0.0;
   Simulation sim(c);
-  const double n = c.granular.number_density(nu);
+  const double n = Granular(c.granular).number_density(nu);
   sim.set_state([n, T](double, double, double) {
     PointState s;
     s.n = n;

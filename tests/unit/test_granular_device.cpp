@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "granhydro/compat.hpp"
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/physics/granular.hpp"
 
 using granhydro::Granular;

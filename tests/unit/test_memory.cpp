@@ -7,7 +7,7 @@
 #include <string>
 
 #include "granhydro/driver/memory.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 using namespace granhydro;

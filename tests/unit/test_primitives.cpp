@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/physics/granular.hpp"
 #include "granhydro/numerics/primitives.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "granhydro/driver/simulation.hpp"
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 
 // The repository's configs/ folder (set by tests/CMakeLists.txt).
 #ifndef GRANHYDRO_CONFIGS

@@ -6,7 +6,7 @@
 // ghost pressure continues the hydrostatic profile.
 // The inviscid wall flux is computed at the wall face itself (numerics/flux), hydrostatically
 // balanced, so these ghosts never enter a Riemann problem.
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

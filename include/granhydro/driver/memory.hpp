@@ -3,7 +3,7 @@
 // can give: a grid that cannot fit is refused (exit code 2) instead of dying in an allocation.
 #include <string>
 
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 
 namespace granhydro {
 

@@ -13,7 +13,7 @@
 #include "granhydro/diagnostics/step_bound.hpp"
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"

@@ -1,16 +1,12 @@
 #pragma once
 // HDF5 snapshots of the fields (C API) with an XDMF sidecar per series, so ParaView/VisIt open
 // them. Fields arrive as host arrays; this layer knows nothing of Kokkos.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace granhydro {
+#include "granhydro/io/io_error.hpp"
 
-// Thrown when a file cannot be created, written, renamed or read; what() names the path and why.
-struct IoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace granhydro {
 
 struct GridShape {
   int nx = 1, ny = 1, nz = 1;          // interior cells

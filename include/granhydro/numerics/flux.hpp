@@ -3,7 +3,8 @@
 // written into Fields::F[dir]; the Navier-Stokes part (stress tensor with mu, lambda and the heat
 // flux -kappa grad T, second-order centred at faces) is added onto the same arrays, so a single
 // divergence updates the cells and the walls are flux boundaries. W's ghosts must be filled.
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

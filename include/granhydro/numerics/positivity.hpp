@@ -15,7 +15,8 @@
 // whose state can be faster than the one dt was chosen from) is reported, and the driver retakes
 // the whole step with half the dt.
 #include "granhydro/boundary/halo.hpp"
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

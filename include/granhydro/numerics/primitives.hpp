@@ -1,7 +1,8 @@
 #pragma once
 // Conserved -> primitive state, with the positivity floors (counted, and the mass and energy they
 // add reported) and the checks that stop a run on NaN or negative density.
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

@@ -2,7 +2,7 @@
 // Limited slopes for the MUSCL reconstruction. Face values are the cell value -/+ half the slope;
 // both limiters keep face values within the neighbouring cell values (positivity of n, p, T).
 #include "granhydro/compat.hpp"
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 
 namespace granhydro {
 

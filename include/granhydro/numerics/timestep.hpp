@@ -1,6 +1,7 @@
 #pragma once
 // The explicit stability limits of physics-brief §2, reduced over all cells in one parallel_reduce.
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

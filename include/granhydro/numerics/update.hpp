@@ -2,7 +2,7 @@
 // The cell update of one (Runge-Kutta) stage: U = a U0 + b (U + dt (-div F + S)), with the sources
 // S evaluated on the stage state: effective gravity on momentum and its work on energy, and the
 // collisional energy loss gamma (the "energy-loss" physics, physics/granular.hpp).
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 namespace granhydro {

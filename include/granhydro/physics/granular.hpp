@@ -4,6 +4,7 @@
 // Units: particle mass M = 1; sigma is the grain diameter (1 by default); T is an energy.
 // Every function is callable on host and device; physics-brief.md §1, §5, §8 give the formulas.
 #include "granhydro/compat.hpp"
+#include "granhydro/config/run_config.hpp"
 
 namespace granhydro {
 
@@ -20,15 +21,15 @@ struct CellEos {
   double gamma;              // collisional energy loss rate
 };
 
-// The model's parameters. They have no defaults here: the run's defaults are SimConfig's
-// (driver/sim_config.hpp), the one place each is set, so a Granular is always a config's
-// (`SimConfig{}.granular` for the defaults) or has every member set.
-struct Granular {
-  double e;        // normal restitution coefficient, 0 < e <= 1
-  double nu_max;   // random close packing in g0
-  double nu_cap;   // past nu_cap, g0 continues linearly: finite past nu_max
-  double sigma;    // grain diameter
-  double ell_max;  // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
+// The model on the device: the parameters of the run (config/run_config.hpp's GranularParams,
+// whose defaults are SimConfig's, the one place each is set) with the closures as member functions.
+// A Granular is always a config's (`Granular(SimConfig{}.granular)` for the defaults) or has every
+// member set.
+struct Granular : GranularParams {
+  Granular() = default;
+  KOKKOS_INLINE_FUNCTION Granular(const GranularParams& p) : GranularParams(p) {}  // NOLINT: implicit
+  KOKKOS_INLINE_FUNCTION Granular(double e_, double nu_max_, double nu_cap_, double sigma_, double ell_max_)
+      : GranularParams{e_, nu_max_, nu_cap_, sigma_, ell_max_} {}
 
   // nu = (pi/6) n sigma^3 and its inverse.
   KOKKOS_INLINE_FUNCTION double volume_fraction(double n) const {

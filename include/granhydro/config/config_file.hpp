@@ -2,19 +2,13 @@
 // TOML run configs: parse, validate, override (`--set section.key=value`), and print back.
 // One table of key definitions (section, key, type, default, allowed range, units, meaning) serves
 // the parser, the validation messages, `granhydro check`, and docs/config.md.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "granhydro/driver/sim_config.hpp"
+#include "granhydro/config/config_error.hpp"
+#include "granhydro/config/run_config.hpp"
 
 namespace granhydro {
-
-// Thrown for every bad input; what() is one line that names the key (e.g. "grid.nx") and the
-// allowed range or values, and the file (and line, where known). Callers exit with code 2.
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // Read a TOML file, then apply overrides of the form "section.key=value" in order.
 // Unknown sections/keys, wrong types and out-of-range values throw ConfigError.

@@ -1,4 +1,4 @@
-// TOML run configs (see include/granhydro/io/config_file.hpp and docs/config.md).
+// TOML run configs (see include/granhydro/config/config_file.hpp and docs/config.md).
 //
 // The file has four parts:
 //   1. the key table: one row per SimConfig member (section, key, bounds, units, meaning, accessor);
@@ -8,7 +8,7 @@
 // Everything that knows about a particular key lives in part 1, so adding a SimConfig member means
 // adding one row there (and to the hand-written member list of tests/config/test_config_file.cpp,
 // whose round-trip test then fails until the row exists).
-#include "granhydro/io/config_file.hpp"
+#include "granhydro/config/config_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -1224,13 +1224,13 @@ std::string config_reference_markdown() {
   std::string md;
   md += "# Run configuration reference\n\n";
   md +=
-      "<!-- Generated from the key table in src/io/config_file.cpp by config_reference_markdown();\n"
+      "<!-- Generated from the key table in src/config/config_file.cpp by config_reference_markdown();\n"
       "     regenerate with `cmake --build --preset openmp --target config_doc_update`.\n"
       "     The config_tests suite fails while this file and the table disagree. -->\n\n";
   md +=
       "A run is described by a TOML file and, optionally, `--set section.key=value` overrides.\n"
       "Every key is optional; a key left out keeps the default below. Each key `section.key` is the\n"
-      "member `SimConfig::section.key` (include/granhydro/driver/sim_config.hpp).\n\n";
+      "member `SimConfig::section.key` (include/granhydro/config/run_config.hpp).\n\n";
   md +=
       "Units: the grain mass M, the grain diameter sigma and gravity g are 1, so lengths are in grain\n"
       "diameters (`sigma`), times in `t0` = sqrt(sigma/g), temperatures (energies) in `M g sigma`;\n"

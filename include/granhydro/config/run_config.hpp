@@ -1,11 +1,12 @@
 #pragma once
-// Every physical and numerical parameter of a run, as plain data. The config file parser
-// (io/config_file.hpp) fills it; the solver reads it; nothing here knows about files or Kokkos.
+// Every physical and numerical parameter of a run, as plain data: the bottom of the house. The config
+// reader (config/config_file.hpp) fills it; the solver builds its device-side structs from it
+// (physics/granular.hpp's Granular, boundary/plate.hpp's Plate). Nothing here knows about files
+// or Kokkos, so host-only code (config, io, the command-line program) includes it freely.
 // Units: sigma = M = g = 1 (lengths in grain diameters, times in sqrt(sigma/g)).
 #include <cstdint>
 #include <string>
 
-#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 
@@ -19,6 +20,16 @@ enum class Riemann { hll, rusanov };        // approximate Riemann flux of the i
 enum class WallSlip { no_slip, free_slip }; // tangential velocity condition at plate and ceiling
 enum class WallThermal { adiabatic, inelastic };  // dT/dz = 0, or the inelastic-wall energy sink
 enum class InitProfile { hydrostatic, uniform };   // brief §9.3 elastic layer, or a uniform state
+
+// The constitutive model's parameters (physics/granular.hpp's Granular is built from these). Their
+// defaults are SimConfig's, the one place each is set.
+struct GranularParams {
+  double e;        // normal restitution coefficient, 0 < e <= 1
+  double nu_max;   // random close packing in g0
+  double nu_cap;   // past nu_cap, g0 continues linearly: finite past nu_max
+  double sigma;    // grain diameter
+  double ell_max;  // Knudsen limiter: mu, lambda, kappa *= min(1, ell_max/ell); 0 = off
+};
 
 struct GridConfig {
   int nx = 168, ny = 1, nz = 160;           // interior cells; ny = 1 is quasi-2D, nx = ny = 1 a column
@@ -101,7 +112,7 @@ struct SimConfig {
   GridConfig grid;
   // The defaults of the constitutive model (physics/granular.hpp has none of its own): e, nu_max,
   // nu_cap, sigma, and the Knudsen limiter ell_max = 10 sigma. `eos-table` tabulates these too.
-  Granular granular{/*e=*/0.7, /*nu_max=*/0.65, /*nu_cap=*/0.645, /*sigma=*/1.0, /*ell_max=*/10.0};
+  GranularParams granular{/*e=*/0.7, /*nu_max=*/0.65, /*nu_cap=*/0.645, /*sigma=*/1.0, /*ell_max=*/10.0};
   DriveConfig drive;
   WallConfig walls;
   FloorConfig floors;
