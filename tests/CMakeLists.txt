@@ -7,7 +7,7 @@ target_link_libraries(granhydro_test_main PUBLIC Kokkos::kokkos GTest::gtest)
 # granhydro_add_tests(NAME LABEL TIMEOUT sources...): one executable, each TEST a ctest entry.
 function(granhydro_add_tests name label timeout)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:granhydro_test_main>)
-  target_link_libraries(${name} PRIVATE granhydro_core GTest::gtest granhydro_warnings)
+  target_link_libraries(${name} PRIVATE granhydro_app granhydro_kernels Kokkos::kokkos GTest::gtest granhydro_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   if(label STREQUAL "long")
     # alone, on both cores: nothing else runs beside it
@@ -52,11 +52,11 @@ target_compile_definitions(verification_tests PRIVATE GRANHYDRO_CONFIGS="${PROJE
 target_compile_definitions(long_tests PRIVATE GRANHYDRO_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 
 # Serial and the default backend give the same answer, byte for byte (tests/regression/).
-if(TARGET granhydro_core_serial)
+if(TARGET granhydro_kernels_serial)
   add_executable(backend_run_default regression/backend_run.cpp)
-  target_link_libraries(backend_run_default PRIVATE granhydro_core granhydro_warnings)
+  target_link_libraries(backend_run_default PRIVATE granhydro_kernels Kokkos::kokkos granhydro_warnings)
   add_executable(backend_run_serial regression/backend_run.cpp)
-  target_link_libraries(backend_run_serial PRIVATE granhydro_core_serial granhydro_warnings)
+  target_link_libraries(backend_run_serial PRIVATE granhydro_kernels_serial Kokkos::kokkos granhydro_warnings)
   set(_bin ${CMAKE_CURRENT_BINARY_DIR}/backend_run)
   file(MAKE_DIRECTORY ${_bin})
   add_test(NAME backend.run_default COMMAND backend_run_default ${_bin}/default.bin)

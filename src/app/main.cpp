@@ -3,58 +3,18 @@
 //   check CONFIG.toml [--set ...]   validate and print the resolved configuration
 //   eos-table [CONFIG.toml] [--set granular.e=0.9 ...]   the EOS and transport coefficients over nu
 #include <CLI/CLI.hpp>
-#include <Kokkos_Core.hpp>
-#include <unistd.h>
 
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
 
+#include "granhydro/app/run_program.hpp"
 #include "granhydro/driver/eos_program.hpp"
-#include "granhydro/driver/run.hpp"
+#include "granhydro/driver/kokkos_session.hpp"
 #include "granhydro/version_info.hpp"
 
 namespace {
-
-// While alive, file descriptor 1 (stdout) is a copy of 2 (stderr): whatever Kokkos prints while
-// it initializes or finalizes (e.g. its OMP_PROC_BIND warning, on std::cout) goes to stderr, so
-// stdout holds only the program's own output (`granhydro eos-table --csv - > table.csv`).
-class StdoutToStderr {
- public:
-  StdoutToStderr() {
-    std::cout.flush();
-    std::fflush(stdout);
-    saved_ = dup(1);
-    if (saved_ >= 0) dup2(2, 1);
-  }
-  ~StdoutToStderr() {
-    std::cout.flush();
-    std::fflush(stdout);
-    if (saved_ >= 0) {
-      dup2(saved_, 1);
-      close(saved_);
-    }
-  }
-  StdoutToStderr(const StdoutToStderr&) = delete;
-  StdoutToStderr& operator=(const StdoutToStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
-
-struct KokkosSession {
-  KokkosSession(int& argc, char** argv) {
-    StdoutToStderr quiet;
-    Kokkos::initialize(argc, argv);
-  }
-  ~KokkosSession() {
-    StdoutToStderr quiet;
-    Kokkos::finalize();
-  }
-  KokkosSession(const KokkosSession&) = delete;
-  KokkosSession& operator=(const KokkosSession&) = delete;
-};
 
 int error(const std::string& msg) {
   std::fprintf(stderr, "granhydro: error: %s\n", msg.c_str());
@@ -121,7 +81,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (*cmd_run) {
-      KokkosSession kokkos(argc, argv);
+      granhydro::KokkosSession kokkos(argc, argv);
       return granhydro::run_program(run);
     }
   } catch (const std::bad_alloc& e) {

@@ -25,6 +25,7 @@
 #include <limits>
 #include <memory>
 
+#include "granhydro/io/durable_file.hpp"
 #include "granhydro/io/hdf5_util.hpp"
 
 namespace granhydro {
@@ -341,17 +342,9 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
   const std::string context = write_context(path);
   validate_for_write(s, context);
   const h5::ErrorSilencer silence;
-  const std::string tmp = path + ".tmp";
-  try {
-    const h5::FileImage image = checkpoint_image(tmp, s, context);
-    // fsync before the rename: the new name must not become durable before the data it names.
-    fileutil::write_file(tmp, image.bytes.get(), image.size, /*sync=*/true, context);
-    fileutil::rename_into_place(tmp, path, context);
-  } catch (...) {
-    fileutil::remove_quietly(tmp);
-    throw;
-  }
-  fileutil::fsync_parent_directory(path, context);
+  const h5::FileImage image = checkpoint_image(path + ".tmp", s, context);
+  // synced: the file and its name survive a power cut once this returns
+  fileutil::replace_file(path, image.bytes.get(), image.size, /*sync=*/true, context);
 }
 
 CheckpointState read_checkpoint(const std::string& path) {

@@ -11,7 +11,7 @@ target_compile_definitions(config_tests PRIVATE
 
 # Prints config_reference_markdown(); docs/config.md is its output.
 add_executable(config_doc config/config_doc.cpp)
-target_link_libraries(config_doc PRIVATE granhydro_core granhydro_warnings)
+target_link_libraries(config_doc PRIVATE granhydro_config granhydro_warnings)
 
 # Not part of `all`: rewrites docs/config.md in the source tree on request.
 add_custom_target(config_doc_update

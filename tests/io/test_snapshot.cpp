@@ -9,6 +9,7 @@
 
 #include "granhydro/io/hdf5_util.hpp"
 #include "granhydro/io/snapshot.hpp"
+#include "granhydro/io/xdmf_series.hpp"
 #include "io_test_util.hpp"
 
 using granhydro::GridShape;

@@ -8,7 +8,7 @@ target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 # Writes snapshots with analytic fields for the Python checks below.
 add_executable(write_sample_snapshot io/write_sample_snapshot.cpp)
-target_link_libraries(write_sample_snapshot PRIVATE granhydro_core granhydro_warnings)
+target_link_libraries(write_sample_snapshot PRIVATE granhydro_io granhydro_warnings)
 
 # Each Python test runs the writer itself into its own fixed directory under the build tree, so
 # the tests are independent and can run in parallel. Agg backend and a private matplotlib cache:

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "granhydro/io/snapshot.hpp"
+#include "granhydro/io/xdmf_series.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "granhydro/driver/run.hpp"
+#include "granhydro/app/run_program.hpp"
 
 using namespace granhydro;
 

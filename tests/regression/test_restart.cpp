@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "granhydro/driver/run.hpp"
+#include "granhydro/app/run_program.hpp"
 #include "granhydro/io/checkpoint.hpp"
 
 namespace fs = std::filesystem;

@@ -4,7 +4,6 @@
 // no execution policies itself. Usable from tests: set up, advance, read fields back.
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,17 +12,13 @@
 #include "granhydro/diagnostics/step_bound.hpp"
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
+#include "granhydro/driver/solver_error.hpp"
 #include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"
 
 namespace granhydro {
-
-// A run that cannot go on: NaN or negative state, dt below its floor. what() says where and why.
-struct SolverError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // Accumulated since the start of the run (and carried through checkpoints).
 // Mass and energy are what actually entered the state: a floor applied between RK stages counts

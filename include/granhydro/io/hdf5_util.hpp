@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "granhydro/io/snapshot.hpp"
+#include "granhydro/io/io_error.hpp"
 
 namespace granhydro::h5 {
 
@@ -114,19 +114,3 @@ std::vector<double> read_dataset(hid_t loc, const std::string& name, const std::
                                  std::vector<hsize_t>* dims = nullptr);
 
 }  // namespace granhydro::h5
-
-// POSIX steps of the write-to-temporary-then-rename protocol (not HDF5, but shared the same way).
-namespace granhydro::fileutil {
-
-// rename(2) tmp over path (atomic within one file system); IoError with errno's text on failure.
-void rename_into_place(const std::string& tmp, const std::string& path, const std::string& context);
-// Create (truncate) file and write size bytes to it, checking every write(2) and close(2), and
-// fsync(2) before closing if sync; IoError naming the file and errno's text on failure.
-void write_file(const std::string& file, const char* data, std::size_t size, bool sync,
-                const std::string& context);
-// fsync(2) the directory holding path, so that a rename into it survives a power cut.
-void fsync_parent_directory(const std::string& path, const std::string& context);
-// Best-effort unlink(2) of a temporary file on an error path; never throws.
-void remove_quietly(const std::string& file) noexcept;
-
-}  // namespace granhydro::fileutil

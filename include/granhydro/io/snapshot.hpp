@@ -1,17 +1,13 @@
 #pragma once
-// HDF5 snapshots of the fields (C API) with an XDMF sidecar per series, so ParaView/VisIt open
-// them. Fields arrive as host arrays; this layer knows nothing of Kokkos.
+// HDF5 snapshots of the fields (C API); io/xdmf_series.hpp writes the sidecar that lets ParaView
+// and VisIt open a series. Fields arrive as host arrays; this layer knows nothing of Kokkos.
 #include <string>
 #include <vector>
 
+#include "granhydro/io/grid_shape.hpp"
 #include "granhydro/io/io_error.hpp"
 
 namespace granhydro {
-
-struct GridShape {
-  int nx = 1, ny = 1, nz = 1;          // interior cells
-  double dx = 1, dy = 1, dz = 1;       // spacing; cell (i,j,k) has centre ((i+1/2)dx, (j+1/2)dy, (k+1/2)dz)
-};
 
 // One cell-centred scalar field, nz*ny*nx values, index (k*ny + j)*nx + i (i fastest).
 struct HostField {
@@ -36,18 +32,6 @@ struct SnapshotMeta {
 // Written to path + ".tmp" and renamed, so a reader never sees half a file. Throws IoError.
 void write_snapshot(const std::string& path, const GridShape& grid, const SnapshotMeta& meta,
                     const std::vector<HostField>& fields);
-
-// One entry of an XDMF time series: the .h5 file (relative to the .xmf), its time, its fields.
-struct SeriesEntry {
-  std::string h5_file;
-  double time = 0;
-  std::vector<std::string> fields;
-};
-
-// (Re)write the XDMF 3 sidecar for a whole series: a temporal collection of 3D CoRectMesh grids
-// (ORIGIN_DXDYDZ geometry, cell-centred attributes pointing at the HDF5 datasets). Throws IoError.
-void write_xdmf_series(const std::string& xmf_path, const GridShape& grid,
-                       const std::vector<SeriesEntry>& entries);
 
 // Read a field of a snapshot back (for tests and tools). Throws IoError.
 std::vector<double> read_snapshot_field(const std::string& path, const std::string& name);

@@ -1,6 +1,7 @@
 #pragma once
-// `granhydro run`: a whole campaign run from a config (or a checkpoint), with snapshots at plate
-// phases, a history file, periodic and on-signal checkpoints, progress lines and a final summary.
+// The command-line program's commands `run` and `check` (src/app/, built by the host compiler
+// alone): they parse and check the config, own the output folder and the signals, hand the run to
+// driver/campaign.hpp, and turn its outcome into an exit code.
 #include <string>
 #include <vector>
 

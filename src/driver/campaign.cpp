@@ -1,32 +1,25 @@
-// The campaign driver behind `granhydro run` and `granhydro check`.
-#include "granhydro/driver/run.hpp"
+// The campaign (driver/campaign.hpp): the schedule of snapshots, checkpoints, history and cycle
+// rows around the simulation's steps, and the console reports. What the program does with the
+// outcome (exit codes, signals, the output folder) is src/app/'s.
+#include "granhydro/driver/campaign.hpp"
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
-#include <new>
 
-#include "granhydro/diagnostics/snapshot_fields.hpp"
-#include "granhydro/driver/memory.hpp"
-#include "granhydro/driver/simulation.hpp"
-#include "granhydro/io/checkpoint.hpp"
 #include "granhydro/config/config_file.hpp"
-#include "granhydro/io/cycle_log.hpp"
-#include "granhydro/io/history.hpp"
+#include "granhydro/diagnostics/snapshot_fields.hpp"
+#include "granhydro/driver/campaign_logs.hpp"
+#include "granhydro/driver/simulation.hpp"
+#include "granhydro/io/csv_log.hpp"
 #include "granhydro/io/snapshot.hpp"
+#include "granhydro/io/xdmf_series.hpp"
 #include "granhydro/version_info.hpp"
-
-namespace fs = std::filesystem;
 
 namespace granhydro {
 namespace {
-
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int s) { g_signal = s; }
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -42,21 +35,14 @@ std::string hms(double s) {
   return b;
 }
 
-// Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
-bool owned_file(const std::string& name) {
-  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "checkpoint.h5" ||
-         name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
-         (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
-}
-
 // The time of event m of a periodic schedule with spacing `every`, and the first m after time t.
 long next_index(double t, double every) { return long(std::floor(t / every * (1 + 1e-12))) + 1; }
 
 
 class Runner {
  public:
-  Runner(SimConfig cfg, const RunOptions& opt, const CheckpointState* restart)
-      : cfg_(std::move(cfg)), opt_(opt), sim_(cfg_), dir_(cfg_.output.dir) {
+  Runner(const SimConfig& cfg, const CampaignOptions& opt, const CheckpointState* restart)
+      : cfg_(cfg), opt_(opt), sim_(cfg_), dir_(cfg_.output.dir) {
     const Plate& pl = sim_.plate();
     period_ = pl.period();
     t_end_ = cfg_.run.t_end > 0 ? cfg_.run.t_end : cfg_.run.cycles * period_;
@@ -90,12 +76,15 @@ class Runner {
     }
     // the per-step 1%-mass Mach number (five reductions a step) only where it is written
     sim_.set_per_step_mach(period_ > 0 || cfg_.output.history_steps > 0);
-    history_ = std::make_unique<HistoryWriter>(dir_ + "/history.csv", restart ? sim_.steps() : -1);
+    // a restart keeps the rows up to its checkpoint (later ones were not reached)
+    history_ = std::make_unique<CsvLog>(dir_ + "/history.csv", history_columns(),
+                                        restart ? double(sim_.steps()) + 1 : -1.0);
     if (period_ > 0)
-      cycles_ = std::make_unique<CycleLog>(dir_ + "/cycles.csv", restart ? stats_.current().cycle : -1);
+      cycles_ = std::make_unique<CsvLog>(dir_ + "/cycles.csv", cycle_columns(),
+                                         restart ? double(stats_.current().cycle) : -1.0);
   }
 
-  int run() {
+  CampaignResult run() {
     const auto t0 = Clock::now();
     auto last_progress = t0;
     const double t_start = sim_.time();
@@ -108,7 +97,7 @@ class Runner {
       if (o.history_steps > 0) write_history();
     }
     print_start();
-    int code = 0;
+    CampaignResult result;
     const auto finished = [&] {
       return !(sim_.time() < t_end_) || (cfg_.run.max_steps > 0 && sim_.steps() >= cfg_.run.max_steps);
     };
@@ -129,7 +118,7 @@ class Runner {
       run_steps_.add(sim_.last_dt_taken(), sim_.last_step().sts_stages, sim_.last_step().bound);
       if (cycles_ && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics().ma_1pct, sim_.diagnostics().plate_force,
                                 sim_.counters().fallback_cells, sim_.last_step().sts_stages, sim_.last_step().bound))
-        cycles_->write(stats_.done());
+        cycles_->write(cycle_row(stats_.done()));
       // an event that coincides with the end time (up to round-off) still happens
       const double tol = 1e-9 * std::fmax(period_, 1.0);
       if (std::fabs(t - t_snap) <= tol) snapshot();
@@ -140,12 +129,12 @@ class Runner {
         last_progress = Clock::now();
         progress(t_start, step_start, t0);
       }
-      if (g_signal != 0) {
-        const int sig = g_signal;
+      if (opt_.stop_request && *opt_.stop_request != 0) {
+        const int sig = *opt_.stop_request;
         checkpoint();
         std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
                      "  granhydro run --restart %s\n", sig, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
-        code = 128 + sig;
+        result = {CampaignEnd::stop_request, sig};
         break;
       }
       if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s && !finished()) {
@@ -153,24 +142,22 @@ class Runner {
         std::fprintf(stderr, "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
                      "continue with\n  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(),
                      sim_.steps(), ckpt_path_.c_str());
-        code = kExitStoppedEarly;
+        result.end = CampaignEnd::wall_limit;
         break;
       }
     }
-    if (code == 0) {
+    if (result.end == CampaignEnd::finished) {
       // history first: the checkpoint then carries the per-step maximum already written
       if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) write_history();
       checkpoint();
     }
-    summary(seconds_since(t0), sim_.steps() - step_start, code == 0);
-    return code;
+    summary(seconds_since(t0), sim_.steps() - step_start, result.end == CampaignEnd::finished);
+    return result;
   }
-
-  const std::string& checkpoint_path() const { return ckpt_path_; }
 
  private:
   void write_history() {
-    history_->write(sim_, ma_since_history_);
+    history_->write(history_row(sim_, ma_since_history_));
     ma_since_history_ = 0;
   }
 
@@ -300,168 +287,29 @@ class Runner {
     s.version = version_string();
     write_checkpoint(dir_ + "/checkpoint.h5", s);
     ckpt_path_ = dir_ + "/checkpoint.h5";
+    if (opt_.last_checkpoint) *opt_.last_checkpoint = ckpt_path_;
   }
 
   SimConfig cfg_;
-  RunOptions opt_;
+  CampaignOptions opt_;
   Simulation sim_;
   std::string dir_;
   double period_ = 0, t_end_ = 0;
   long snap_index_ = 0;
   std::vector<SeriesEntry> series_;
-  std::unique_ptr<HistoryWriter> history_;
-  std::unique_ptr<CycleLog> cycles_;
+  std::unique_ptr<CsvLog> history_;
+  std::unique_ptr<CsvLog> cycles_;
   CycleStats stats_;
   StepTally run_steps_;  // the steps of this process, for the summary
   double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
   std::string ckpt_path_;  // the last checkpoint written, empty before the first
 };
 
-int fail(int code, const std::string& msg) {
-  std::fprintf(stderr, "granhydro: error: %s\n", msg.c_str());
-  return code;
-}
-
-// Checks a run's end condition and that its grid fits in memory, before anything is written.
-void check_runnable(const SimConfig& c, bool restart = false) {
-  const Plate p = Plate::from(c.drive);
-  if (c.run.t_end <= 0 && !(p.driven() && c.run.cycles > 0) && c.run.max_steps <= 0)
-    throw ConfigError("nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end > 0 "
-                      "or run.max_steps > 0");
-  if (c.run.t_end <= 0 && !p.driven() && c.run.max_steps > 0)
-    throw ConfigError("run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
-  check_memory(c, restart);
-}
-
-// A restart continues the checkpoint's physics, grid and numerics bit for bit: only the keys of
-// [run] (when to stop) and [output] may change. Malformed overrides are left to the parser.
-void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos) continue;
-    std::string name = o.substr(0, eq);
-    name.erase(0, name.find_first_not_of(" \t"));
-    name.erase(name.find_last_not_of(" \t") + 1);
-    const std::string section = name.substr(0, name.find('.'));
-    if (name.find('.') == std::string::npos || section == "run" || section == "output") continue;
-    throw ConfigError("--set " + o + ": " + name + " cannot change on a restart: a restart continues " + checkpoint +
-                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
-                      "change); start a new run from its config.toml to change " + name);
-  }
-}
-
-// The folder a checkpoint lies in ("." for a bare file name).
-fs::path folder_of(const std::string& file) {
-  const fs::path p = fs::path(file).parent_path();
-  return p.empty() ? fs::path(".") : p;
-}
-
 }  // namespace
 
-int check_program(const std::string& config_path, const std::vector<std::string>& overrides) {
-  try {
-    const SimConfig c = parse_config_file(config_path, overrides);
-    check_runnable(c);
-    const Plate p = Plate::from(c.drive);
-    std::printf("# %s: valid\n", config_path.c_str());
-    std::printf("# grid %d x %d x %d = %ld cells, spacing %.4g x %.4g x %.4g\n", c.grid.nx, c.grid.ny, c.grid.nz,
-                long(c.grid.nx) * c.grid.ny * c.grid.nz, c.grid.Lx / c.grid.nx, c.grid.Ly / c.grid.ny,
-                c.grid.Lz / c.grid.nz);
-    const AvailableMemory avail = available_memory();
-    std::printf("# memory: about %s needed, %s available (%s)\n", memory_text(estimate_memory(c).total).c_str(),
-                avail.bytes < 0 ? "unknown" : memory_text(avail.bytes).c_str(),
-                avail.bytes < 0 ? "not measured" : avail.source.c_str());
-    if (p.driven())
-      std::printf("# plate: f = %.6g, A = %.6g, period = %.6g, v_max = %.6g\n", p.f, p.A, p.period(),
-                  p.A * 2 * kPi * p.f);
-    std::printf("%s", to_toml(c).c_str());
-    return 0;
-  } catch (const ConfigError& e) {
-    return fail(2, e.what());
-  }
-}
-
-int run_program(const RunOptions& opt) {
-  SimConfig cfg;
-  std::unique_ptr<CheckpointState> restart;
-  try {
-    if (!opt.restart_path.empty()) {
-      try {
-        restart = std::make_unique<CheckpointState>(read_checkpoint(opt.restart_path));
-      } catch (const IoError& e) {
-        return fail(2, e.what());
-      }
-      check_restart_overrides(opt.overrides, opt.restart_path);
-      cfg = parse_config_text(restart->config, opt.restart_path + " (its config)", opt.overrides);
-      const Grid g = Grid::make(cfg.grid.nx, cfg.grid.ny, cfg.grid.nz, cfg.grid.Lx, cfg.grid.Ly, cfg.grid.Lz);
-      if (g.nx != restart->grid.nx || g.ny != restart->grid.ny || g.nz != restart->grid.nz)
-        throw ConfigError("the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
-    } else {
-      cfg = parse_config_file(opt.config_path, opt.overrides);
-    }
-    check_runnable(cfg, restart != nullptr);
-  } catch (const ConfigError& e) {
-    return fail(2, e.what());
-  }
-
-  const std::string& dir = cfg.output.dir;
-  std::error_code ec;
-  // A restart continues in its checkpoint's own folder; any other non-empty folder is another run's.
-  const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
-  if (!own_folder && fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      return fail(1, "cannot create output folder " + dir + ": output.dir = \"" + dir +
-                         "\" exists and is not a folder");
-    bool empty = fs::is_empty(dir, ec);
-    if (!empty && !opt.overwrite)
-      return fail(2, "output folder " + dir + " exists and is not empty" +
-                         (restart ? " and is not the checkpoint's (" + folder_of(opt.restart_path).string() + ")"
-                                  : "") +
-                         ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" +
-                         dir + "-2\")");
-    if (!empty)
-      for (const auto& e : fs::directory_iterator(dir, ec))
-        if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
-  }
-  fs::create_directories(dir, ec);
-  if (ec) return fail(1, "cannot create output folder " + dir + ": " + ec.message());
-  {
-    std::ofstream out(dir + "/config.toml");
-    out << to_toml(cfg);
-    out.close();
-    if (!out) return fail(1, "cannot write to output folder " + dir + " (" + dir + "/config.toml)");
-  }
-
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  g_signal = 0;
-  int code = 0;
-  std::string last_ckpt = fs::exists(dir + "/checkpoint.h5", ec) ? dir + "/checkpoint.h5" : "";
-  try {
-    Runner r(cfg, opt, restart.get());
-    try {
-      code = r.run();
-    } catch (...) {
-      if (!r.checkpoint_path().empty()) last_ckpt = r.checkpoint_path();
-      throw;
-    }
-  } catch (const SolverError& e) {
-    code = fail(3, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
-  } catch (const IoError& e) {
-    code = fail(1, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
-  } catch (const std::exception& e) {  // out of memory: std::bad_alloc, or Kokkos's runtime_error
-    std::string what = e.what();
-    what.erase(what.find_last_not_of(" \n") + 1);
-    if (dynamic_cast<const std::bad_alloc*>(&e)) what = "out of memory: " + what;
-    code = fail(1, what + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
-  }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
-  return code;
+CampaignResult run_campaign(const SimConfig& cfg, const CheckpointState* restart, const CampaignOptions& opt) {
+  Runner r(cfg, opt, restart);
+  return r.run();
 }
 
 }  // namespace granhydro

@@ -1,0 +1,141 @@
+// `granhydro run`: the program around a campaign (driver/campaign.hpp). Here live the policies a
+// user meets on the command line: which output folder may be written (never another run's without
+// --overwrite), what a restart may change, SIGINT/SIGTERM, and the exit codes.
+#include "granhydro/app/run_program.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <new>
+
+#include "granhydro/app/program_checks.hpp"
+#include "granhydro/config/config_file.hpp"
+#include "granhydro/driver/campaign.hpp"
+#include "granhydro/driver/solver_error.hpp"
+#include "granhydro/io/checkpoint.hpp"
+
+namespace fs = std::filesystem;
+
+namespace granhydro {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int s) { g_signal = s; }
+
+// Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
+bool owned_file(const std::string& name) {
+  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "checkpoint.h5" ||
+         name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
+         (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
+}
+
+// A restart continues the checkpoint's physics, grid and numerics bit for bit: only the keys of
+// [run] (when to stop) and [output] may change. Malformed overrides are left to the parser.
+void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos) continue;
+    std::string name = o.substr(0, eq);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    const std::string section = name.substr(0, name.find('.'));
+    if (name.find('.') == std::string::npos || section == "run" || section == "output") continue;
+    throw ConfigError("--set " + o + ": " + name + " cannot change on a restart: a restart continues " + checkpoint +
+                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
+                      "change); start a new run from its config.toml to change " + name);
+  }
+}
+
+// The folder a checkpoint lies in ("." for a bare file name).
+fs::path folder_of(const std::string& file) {
+  const fs::path p = fs::path(file).parent_path();
+  return p.empty() ? fs::path(".") : p;
+}
+
+}  // namespace
+
+int run_program(const RunOptions& opt) {
+  SimConfig cfg;
+  std::unique_ptr<CheckpointState> restart;
+  try {
+    if (!opt.restart_path.empty()) {
+      try {
+        restart = std::make_unique<CheckpointState>(read_checkpoint(opt.restart_path));
+      } catch (const IoError& e) {
+        return report_error(2, e.what());
+      }
+      check_restart_overrides(opt.overrides, opt.restart_path);
+      cfg = parse_config_text(restart->config, opt.restart_path + " (its config)", opt.overrides);
+      const GridConfig& g = cfg.grid;
+      if (g.nx != restart->grid.nx || g.ny != restart->grid.ny || g.nz != restart->grid.nz)
+        throw ConfigError("the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
+    } else {
+      cfg = parse_config_file(opt.config_path, opt.overrides);
+    }
+    check_runnable(cfg, restart != nullptr);
+  } catch (const ConfigError& e) {
+    return report_error(2, e.what());
+  }
+
+  const std::string& dir = cfg.output.dir;
+  std::error_code ec;
+  // A restart continues in its checkpoint's own folder; any other non-empty folder is another run's.
+  const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
+  if (!own_folder && fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      return report_error(1, "cannot create output folder " + dir + ": output.dir = \"" + dir +
+                         "\" exists and is not a folder");
+    bool empty = fs::is_empty(dir, ec);
+    if (!empty && !opt.overwrite)
+      return report_error(2, "output folder " + dir + " exists and is not empty" +
+                         (restart ? " and is not the checkpoint's (" + folder_of(opt.restart_path).string() + ")"
+                                  : "") +
+                         ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" +
+                         dir + "-2\")");
+    if (!empty)
+      for (const auto& e : fs::directory_iterator(dir, ec))
+        if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
+  }
+  fs::create_directories(dir, ec);
+  if (ec) return report_error(1, "cannot create output folder " + dir + ": " + ec.message());
+  {
+    std::ofstream out(dir + "/config.toml");
+    out << to_toml(cfg);
+    out.close();
+    if (!out) return report_error(1, "cannot write to output folder " + dir + " (" + dir + "/config.toml)");
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_signal = 0;
+  int code = 0;
+  std::string last_ckpt = fs::exists(dir + "/checkpoint.h5", ec) ? dir + "/checkpoint.h5" : "";
+  try {
+    CampaignOptions co;
+    co.quiet = opt.quiet;
+    co.stop_request = &g_signal;
+    co.last_checkpoint = &last_ckpt;
+    const CampaignResult r = run_campaign(cfg, restart.get(), co);
+    code = r.end == CampaignEnd::finished ? 0 : r.end == CampaignEnd::wall_limit ? kExitStoppedEarly : 128 + r.signal;
+  } catch (const SolverError& e) {
+    code = report_error(3, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  } catch (const IoError& e) {
+    code = report_error(1, std::string(e.what()) + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  } catch (const std::exception& e) {  // out of memory: std::bad_alloc, or Kokkos's runtime_error
+    std::string what = e.what();
+    what.erase(what.find_last_not_of(" \n") + 1);
+    if (dynamic_cast<const std::bad_alloc*>(&e)) what = "out of memory: " + what;
+    code = report_error(1, what + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return code;
+}
+
+}  // namespace granhydro
