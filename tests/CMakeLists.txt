@@ -19,6 +19,14 @@ function(granhydro_add_tests name label timeout)
   endif()
 endfunction()
 
+# granhydro_add_host_tests(NAME LABEL TIMEOUT LIBRARY sources...): tests of host code alone (config/,
+# io/), linked with that library and GoogleTest's own main: no Kokkos, as the code they test.
+function(granhydro_add_host_tests name label timeout library)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main granhydro_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 granhydro_add_tests(unit_tests unit 120
   unit/test_granular.cpp
   unit/test_granular_device.cpp

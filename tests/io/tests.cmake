@@ -1,8 +1,10 @@
 # Tests of io/snapshot, io/checkpoint and the Python tools (tools/). Included from
 # tests/CMakeLists.txt, so relative source paths are relative to tests/.
-granhydro_add_tests(io_tests unit 120
+granhydro_add_host_tests(io_tests unit 120 granhydro_io
   io/test_snapshot.cpp
   io/test_checkpoint.cpp
+  io/test_csv_log.cpp
+  io/test_durable_file.cpp
 )
 target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
