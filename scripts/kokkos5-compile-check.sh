@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Compile (-c, no link) every translation unit of granhydro against Kokkos 5.2.2's headers:
+# Compile (-c, no link) granhydro's translation units against Kokkos 5.2.2's headers (nvcc: the
+# device-side ones only):
 #   scripts/kokkos5-compile-check.sh gcc    g++ -std=c++20 -fopenmp (the headers as shipped: OpenMP)
 #   scripts/kokkos5-compile-check.sh nvcc   nvcc -arch=sm_90 (the overlay: Serial host + CUDA device)
 # This proves the code is Kokkos-5 clean and device clean without a GPU. The headers come from
@@ -27,6 +28,13 @@ case $mode in
 esac
 mapfile -t units < <(cd "$top" && git ls-files --cached --others --exclude-standard \
   'src/*.cpp' 'tests/*.cpp' 'benchmarks/*.cpp' | sort)
+# Host code (src/CMakeLists.txt: granhydro_config, granhydro_io, granhydro_app and their tests)
+# never sees Kokkos and is built by the host compiler even in a CUDA build, so nvcc skips it; the
+# gcc mode still compiles it as C++20.
+host_code='^(src/(config|io|app)|tests/(config|io))/'
+if [ "$mode" = nvcc ]; then
+  mapfile -t units < <(printf '%s\n' "${units[@]}" | grep -Ev "$host_code")
+fi
 echo "[k5-$mode] compiling ${#units[@]} translation units against Kokkos 5.2.2"
 start=$(date +%s)
 failed=0

@@ -1,5 +1,7 @@
 #include "granhydro/diagnostics/totals.hpp"
 
+#include "granhydro/diagnostics/cell_quantities.hpp"
+
 #include <cmath>
 
 namespace granhydro {
@@ -26,17 +28,9 @@ struct SumTotals {
 KOKKOS_INLINE_FUNCTION double cell_quantity(const Array4& W, CellQuantity q, int k, int j, int i, double idx,
                                             double idz) {
   switch (q) {
-    case CellQuantity::mach: {
-      const double u2 = W(PVX, k, j, i) * W(PVX, k, j, i) + W(PVY, k, j, i) * W(PVY, k, j, i) +
-                        W(PVZ, k, j, i) * W(PVZ, k, j, i);
-      return kmath::sqrt(u2) / W(PC, k, j, i);
-    }
-    case CellQuantity::abs_dpdx:
-      if (idx == 0.0) return 0.0;  // inactive x: no neighbours to difference
-      return dabs(W(PP, k, j, i + 1) - W(PP, k, j, i - 1)) * 0.5 * idx;
-    case CellQuantity::abs_dpdz:
-      if (idz == 0.0) return 0.0;
-      return dabs(W(PP, k + 1, j, i) - W(PP, k - 1, j, i)) * 0.5 * idz;
+    case CellQuantity::mach: return mach_number(W, k, j, i);
+    case CellQuantity::abs_dpdx: return dabs(pressure_gradient<0>(W, k, j, i, idx));
+    case CellQuantity::abs_dpdz: return dabs(pressure_gradient<2>(W, k, j, i, idz));
     default: return dabs(W(PVX, k, j, i));
   }
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "granhydro/boundary/walls.hpp"
+#include "granhydro/mesh/interior_walk.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/positivity.hpp"
 #include "granhydro/numerics/super_time_step.hpp"
@@ -244,17 +245,14 @@ double Simulation::mass_fraction_max(CellQuantity q, double fraction) {
 void Simulation::set_state(const StateFunction& fn) {
   const Grid& gr = fields_.grid;
   HostArray h("U_set", int(kNCons), gr.NZ(), gr.NY(), gr.NX());
-  for (int k = 0; k < gr.nz; ++k)
-    for (int j = 0; j < gr.ny; ++j)
-      for (int i = 0; i < gr.nx; ++i) {
-        const PointState s = fn((i + 0.5) * gr.dx, (j + 0.5) * gr.dy, (k + 0.5) * gr.dz);
-        const int K = k + gr.gz, J = j + gr.gy, I = i + gr.gx;
-        h(IDN, K, J, I) = s.n;
-        h(IMX, K, J, I) = s.n * s.u[0];
-        h(IMY, K, J, I) = s.n * s.u[1];
-        h(IMZ, K, J, I) = s.n * s.u[2];
-        h(IEN, K, J, I) = 0.5 * s.n * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]) + 1.5 * s.n * s.T;
-      }
+  for_each_interior_cell(gr, [&](int K, int J, int I, long) {
+    const PointState s = fn((I - gr.gx + 0.5) * gr.dx, (J - gr.gy + 0.5) * gr.dy, (K - gr.gz + 0.5) * gr.dz);
+    h(IDN, K, J, I) = s.n;
+    h(IMX, K, J, I) = s.n * s.u[0];
+    h(IMY, K, J, I) = s.n * s.u[1];
+    h(IMZ, K, J, I) = s.n * s.u[2];
+    h(IEN, K, J, I) = 0.5 * s.n * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]) + 1.5 * s.n * s.T;
+  });
   Kokkos::deep_copy(fields_.U, h);
   refresh_primitives(t_);
 }
@@ -263,10 +261,7 @@ std::vector<double> Simulation::primitive(int var) {
   const Grid& gr = fields_.grid;
   auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.W);
   std::vector<double> out(gr.cells());
-  for (int k = 0; k < gr.nz; ++k)
-    for (int j = 0; j < gr.ny; ++j)
-      for (int i = 0; i < gr.nx; ++i)
-        out[(long(k) * gr.ny + j) * gr.nx + i] = W(var, k + gr.gz, j + gr.gy, i + gr.gx);
+  for_each_interior_cell(gr, [&](int K, int J, int I, long c) { out[c] = W(var, K, J, I); });
   return out;
 }
 
@@ -274,11 +269,9 @@ std::vector<double> Simulation::conserved() const {
   const Grid& gr = fields_.grid;
   auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.U);
   std::vector<double> out(kNCons * gr.cells());
+  const long cells = gr.cells();
   for (int v = 0; v < kNCons; ++v)
-    for (int k = 0; k < gr.nz; ++k)
-      for (int j = 0; j < gr.ny; ++j)
-        for (int i = 0; i < gr.nx; ++i)
-          out[((long(v) * gr.nz + k) * gr.ny + j) * gr.nx + i] = U(v, k + gr.gz, j + gr.gy, i + gr.gx);
+    for_each_interior_cell(gr, [&](int K, int J, int I, long c) { out[v * cells + c] = U(v, K, J, I); });
   return out;
 }
 
@@ -288,11 +281,9 @@ void Simulation::restore(const std::vector<double>& u, double t, long step, doub
     throw SolverError("restore: state has " + std::to_string(u.size()) + " values, the grid needs " +
                       std::to_string(kNCons * gr.cells()));
   HostArray h("U_restore", int(kNCons), gr.NZ(), gr.NY(), gr.NX());
+  const long cells = gr.cells();
   for (int v = 0; v < kNCons; ++v)
-    for (int k = 0; k < gr.nz; ++k)
-      for (int j = 0; j < gr.ny; ++j)
-        for (int i = 0; i < gr.nx; ++i)
-          h(v, k + gr.gz, j + gr.gy, i + gr.gx) = u[((long(v) * gr.nz + k) * gr.ny + j) * gr.nx + i];
+    for_each_interior_cell(gr, [&](int K, int J, int I, long id) { h(v, K, J, I) = u[v * cells + id]; });
   Kokkos::deep_copy(fields_.U, h);
   t_ = t;
   step_ = step;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/reconstruct.hpp"
 #include "granhydro/numerics/stencil.hpp"
@@ -166,26 +167,23 @@ struct InviscidFlux {
   Box faces;
   Granular g;
   double gdz;       // g_eff dz in z, 0 otherwise
-  int kbot, ktop;   // array index of the plate and ceiling faces; -1 when periodic
+  WallFaces walls;  // the plate's and the ceiling's face (boundary/wall_faces.hpp)
 
   // The flux through the face below the cell w points at. With defer_eos (never at a wall face),
   // faces whose states need the EOS are only flagged (returns > 0), their flux left unfinished.
   template <bool defer_eos = false>
   KOKKOS_FORCEINLINE_FUNCTION double face_flux(const Column<D>& w, const int k, double flux[kNCons]) const {
-    if (D == 2 && !defer_eos && (k == kbot || k == ktop)) {
-      // Wall face: the outside state mirrors the inside one (u_n reversed). The exact Riemann
-      // fluxes of mass, energy and tangential momentum vanish there; the normal momentum flux is
-      // the wall pressure, which includes the impact of incoming material and cannot be negative.
-      // (k is fixed along a row, so this branch never mispredicts.)
-      const bool bottom = k == kbot;
+    if (D == 2 && !defer_eos && walls.at(k)) {
+      // Wall face: the Riemann flux between the inside state and its mirror (u_z reversed),
+      // reduced to the wall pressure (boundary/wall_faces.hpp). (k is fixed along a row, so this
+      // branch never mispredicts.)
+      const bool bottom = k == walls.plate;
       FaceState in = reconstruct<D, lim>(w, bottom ? +1 : -1, g, gdz, true);
       FaceState out = in;
       out.u[2] = -in.u[2];
-      double wall[kNCons];
-      riemann_flux<D, rs>(bottom ? out : in, bottom ? in : out, wall);
-      GRANHYDRO_UNROLL
-      for (int v = 0; v < kNCons; ++v) flux[v] = 0.0;
-      flux[IMZ] = dmax(wall[IMZ], 0.0);
+      double riemann[kNCons];
+      riemann_flux<D, rs>(bottom ? out : in, bottom ? in : out, riemann);
+      wall_inviscid_flux(riemann, flux);
       return 0.0;
     }
     const FaceState L = reconstruct<D, lim, defer_eos>(w, -1, g, gdz);
@@ -215,7 +213,7 @@ struct InviscidFlux {
     double* const f0 = &F(0, k, j, 0);
     const long fv = long(F.stride(0));
     if constexpr (D == 2) {
-      if (k == kbot || k == ktop) {
+      if (walls.at(k)) {
         for (int i = i0; i < i1; ++i) store(w0, f0, fv, k, i);
         return;
       }
@@ -260,9 +258,8 @@ struct InviscidFlux {
 template <int D, Limiter lim, Riemann rs>
 void launch_inviscid(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
-  const bool walls = D == 2 && p.z_walls;
-  InviscidFlux<D, lim, rs> k{f.W, f.F[D], gr.faces(D), p.granular,
-                             D == 2 ? p.g_eff * gr.dz : 0.0, walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1};
+  InviscidFlux<D, lim, rs> k{f.W, f.F[D], gr.faces(D), p.granular, D == 2 ? p.g_eff * gr.dz : 0.0,
+                             D == 2 ? WallFaces::of(gr, p.z_walls) : WallFaces{}};
   const char* names[3] = {"inviscid_flux_x", "inviscid_flux_y", "inviscid_flux_z"};
   for_each_row(names[D], k.faces, k);
 }
@@ -281,8 +278,9 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
 template <Limiter lim, Riemann rs>
 void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
-  const InviscidFlux<2, lim, rs> k{f.W, f.F[2], gr.faces(2), p.granular, p.g_eff * gr.dz, gr.gz, gr.gz + gr.nz};
-  for (const int kf : {gr.gz, gr.gz + gr.nz}) {
+  const WallFaces walls = WallFaces::of(gr, true);
+  const InviscidFlux<2, lim, rs> k{f.W, f.F[2], gr.faces(2), p.granular, p.g_eff * gr.dz, walls};
+  for (const int kf : {walls.plate, walls.ceiling}) {
     Box b = gr.faces(2);
     b.k0 = kf;
     b.nk = 1;

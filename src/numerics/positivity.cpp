@@ -1,5 +1,6 @@
 #include "granhydro/numerics/positivity.hpp"
 
+#include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/loops.hpp"
 
 namespace granhydro {
@@ -29,14 +30,14 @@ KOKKOS_INLINE_FUNCTION double cell_state(const Array4& W, int k, int j, int i, b
 }
 
 // First-order Rusanov flux on the face with array index (k, j, i) normal to D (the lower face of
-// cell (k, j, i)). At a wall face the outside state is the mirror of the inside cell: mass, energy
-// and tangential momentum fluxes vanish, and the normal momentum flux is clipped at >= 0 (the wall
-// only pushes; docs/numerics.md shows the clipped flux keeps the update admissible).
+// cell (k, j, i)). At a wall face the outside state is the mirror of the inside cell and the flux
+// is reduced to the wall pressure (boundary/wall_faces.hpp; docs/numerics.md shows the clipped flux
+// keeps the update admissible).
 template <int D>
-KOKKOS_INLINE_FUNCTION void first_order_flux(const Array4& W, int k, int j, int i, int kbot, int ktop,
+KOKKOS_INLINE_FUNCTION void first_order_flux(const Array4& W, int k, int j, int i, const WallFaces& walls,
                                              double F[kNCons]) {
   double UL[kNCons], FL[kNCons], UR[kNCons], FR[kNCons];
-  const bool bottom = D == 2 && k == kbot, top = D == 2 && k == ktop;
+  const bool bottom = D == 2 && k == walls.plate, top = D == 2 && k == walls.ceiling;
   const int ka = D == 2 ? k - 1 : k, ja = D == 1 ? j - 1 : j, ia = D == 0 ? i - 1 : i;  // lower cell
   double SL, SR;
   if (bottom) {
@@ -51,19 +52,15 @@ KOKKOS_INLINE_FUNCTION void first_order_flux(const Array4& W, int k, int j, int 
   }
   const double S = dmax(SL, SR);
   for (int v = 0; v < kNCons; ++v) F[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * S * (UR[v] - UL[v]);
-  if (bottom || top) {
-    const double pn = dmax(F[IMZ], 0.0);
-    for (int v = 0; v < kNCons; ++v) F[v] = 0.0;
-    F[IMZ] = pn;
-  }
+  if (bottom || top) wall_inviscid_flux(F, F);
 }
 
 template <int D>
-KOKKOS_INLINE_FUNCTION void add_first_order_divergence(const Array4& W, int k, int j, int i, int kbot, int ktop,
+KOKKOS_INLINE_FUNCTION void add_first_order_divergence(const Array4& W, int k, int j, int i, const WallFaces& walls,
                                                        double inv_d, double acc[kNCons]) {
   double Fl[kNCons], Fu[kNCons];
-  first_order_flux<D>(W, k, j, i, kbot, ktop, Fl);
-  first_order_flux<D>(W, k + (D == 2), j + (D == 1), i + (D == 0), kbot, ktop, Fu);
+  first_order_flux<D>(W, k, j, i, walls, Fl);
+  first_order_flux<D>(W, k + (D == 2), j + (D == 1), i + (D == 0), walls, Fu);
   for (int v = 0; v < kNCons; ++v) acc[v] -= (Fu[v] - Fl[v]) * inv_d;
 }
 
@@ -71,19 +68,19 @@ KOKKOS_INLINE_FUNCTION void add_first_order_divergence(const Array4& W, int k, i
 // this round switches from the high-order flux (in Fd) to the first-order one.
 template <int D>
 KOKKOS_INLINE_FUNCTION void add_face_corrections(const Array4& W, const Array4& Fd, const Array4& flag, int k,
-                                                 int j, int i, int kbot, int ktop, double round, double inv_d,
+                                                 int j, int i, const WallFaces& walls, double round, double inv_d,
                                                  double corr[kNCons], bool& any) {
   const int dk = D == 2, dj = D == 1, di = D == 0;
   double Ff[kNCons];
   // lower face (array index of the cell itself), unless it is a wall face
-  if (!(D == 2 && k == kbot) && flag(0, k - dk, j - dj, i - di) == round) {
-    first_order_flux<D>(W, k, j, i, kbot, ktop, Ff);
+  if (!(D == 2 && k == walls.plate) && flag(0, k - dk, j - dj, i - di) == round) {
+    first_order_flux<D>(W, k, j, i, walls, Ff);
     for (int v = 0; v < kNCons; ++v) corr[v] += (Ff[v] - Fd(v, k, j, i)) * inv_d;
     any = true;
   }
   // upper face
-  if (!(D == 2 && k + 1 == ktop) && flag(0, k + dk, j + dj, i + di) == round) {
-    first_order_flux<D>(W, k + dk, j + dj, i + di, kbot, ktop, Ff);
+  if (!(D == 2 && k + 1 == walls.ceiling) && flag(0, k + dk, j + dj, i + di) == round) {
+    first_order_flux<D>(W, k + dk, j + dj, i + di, walls, Ff);
     for (int v = 0; v < kNCons; ++v) corr[v] -= (Ff[v] - Fd(v, k + dk, j + dj, i + di)) * inv_d;
     any = true;
   }
@@ -94,7 +91,7 @@ struct FallbackRound {
   Granular g;
   double dt, a, b, g_eff, round;
   double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
-  int kbot, ktop;        // array index of the plate and ceiling faces; -1 without walls
+  WallFaces walls;       // the plate's and the ceiling's face (boundary/wall_faces.hpp)
   bool loss;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
@@ -108,15 +105,15 @@ struct FallbackRound {
       if (round == 1.0)
         for (int v = 0; v < kNCons; ++v) Ui[v] = U(v, k, j, i);
       double acc[kNCons] = {0, 0, 0, 0, 0};
-      if (idx != 0.0) add_first_order_divergence<0>(W, k, j, i, kbot, ktop, idx, acc);
-      if (idy != 0.0) add_first_order_divergence<1>(W, k, j, i, kbot, ktop, idy, acc);
-      if (idz != 0.0) add_first_order_divergence<2>(W, k, j, i, kbot, ktop, idz, acc);
+      if (idx != 0.0) add_first_order_divergence<0>(W, k, j, i, walls, idx, acc);
+      if (idy != 0.0) add_first_order_divergence<1>(W, k, j, i, walls, idy, acc);
+      if (idz != 0.0) add_first_order_divergence<2>(W, k, j, i, walls, idz, acc);
       // A wall face belongs to this cell alone: record the flux it used, so the wall-force
       // diagnostic (the sum over wall faces of Fz) stays the force the state felt.
-      if (k == kbot || k + 1 == ktop) {
+      if (k == walls.plate || k + 1 == walls.ceiling) {
         double Fw[kNCons];
-        const int kf = k == kbot ? k : k + 1;
-        first_order_flux<2>(W, kf, j, i, kbot, ktop, Fw);
+        const int kf = k == walls.plate ? k : k + 1;
+        first_order_flux<2>(W, kf, j, i, walls, Fw);
         for (int v = 0; v < kNCons; ++v) Fz(v, kf, j, i) = Fw[v];
       }
       double u[kNCons];
@@ -142,9 +139,9 @@ struct FallbackRound {
     } else if (fl == 0.0) {
       double corr[kNCons] = {0, 0, 0, 0, 0};
       bool any = false;
-      if (idx != 0.0) add_face_corrections<0>(W, Fx, flag, k, j, i, kbot, ktop, round, idx, corr, any);
-      if (idy != 0.0) add_face_corrections<1>(W, Fy, flag, k, j, i, kbot, ktop, round, idy, corr, any);
-      if (idz != 0.0) add_face_corrections<2>(W, Fz, flag, k, j, i, kbot, ktop, round, idz, corr, any);
+      if (idx != 0.0) add_face_corrections<0>(W, Fx, flag, k, j, i, walls, round, idx, corr, any);
+      if (idy != 0.0) add_face_corrections<1>(W, Fy, flag, k, j, i, walls, round, idy, corr, any);
+      if (idz != 0.0) add_face_corrections<2>(W, Fz, flag, k, j, i, walls, round, idz, corr, any);
       if (any)
         for (int v = 0; v < kNCons; ++v) U(v, k, j, i) += b * dt * corr[v];
     }
@@ -182,7 +179,7 @@ FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, co
   const Grid& gr = f.grid;
   FallbackReport r;
   const Box box = gr.interior();
-  const int kbot = p.z_walls && gr.active(2) ? gr.gz : -1, ktop = p.z_walls && gr.active(2) ? gr.gz + gr.nz : -1;
+  const WallFaces walls = WallFaces::of(gr, p.z_walls);
   constexpr int kMaxRounds = 64;  // a flagged cell's neighbours rarely cascade beyond 2-3 rounds
   double round = 1.0;
   while (flagged > 0.0) {
@@ -195,7 +192,7 @@ FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, co
     ++r.rounds;
     FallbackRound k{f.U, f.U0, f.W, f.F[0], f.F[1], f.F[2], f.flag, p.granular, p.dt, p.a, p.b, p.g_eff,
                     round, gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                    gr.active(2) ? 1.0 / gr.dz : 0.0, kbot, ktop, p.collisional_loss};
+                    gr.active(2) ? 1.0 / gr.dz : 0.0, walls, p.collisional_loss};
     for_each_cell("positivity_fallback", box, k);
     r.unresolved += sum_each_cell("positivity_unresolved", box, MarkRound{f.U, f.flag, round, true});
     flagged = sum_each_cell("positivity_mark", box, MarkRound{f.U, f.flag, round, false});

@@ -1,6 +1,7 @@
 // The Navier-Stokes part of the face fluxes: stress, heat flux and their wall conditions.
 #include <cmath>
 
+#include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/stencil.hpp"
@@ -12,15 +13,15 @@ namespace {
 // -tau_Dm on momentum, -tau_Dm u_m + q_D on energy, with q = -kappa grad T. Normal derivatives are
 // one-cell differences, transverse ones the mean of the two cells' centred differences; the
 // coefficients are the mean of the two cells'. At the walls the mirrored ghosts make this the
-// no-slip (or free-slip) and adiabatic condition; the inelastic wall adds its sink here.
+// no-slip (or free-slip) and adiabatic condition; the wall rules (boundary/wall_faces.hpp) are
+// applied on the wall faces.
 template <int D>
 struct ViscousFlux {
   Array4 W, F;
   Box faces;
   double inv_dx[3];   // 1/spacing, 0 for an inactive direction
-  bool sink;          // inelastic walls
-  double sink_coeff;  // (1 - e_w^2) / sqrt(2 pi)
-  int kbot, ktop;
+  InelasticWall sink;  // the inelastic wall's energy sink (off: adiabatic)
+  WallFaces walls;     // the plate's and the ceiling's face (boundary/wall_faces.hpp)
   Granular g;
   bool add;  // onto the inviscid flux (unsplit), or the whole flux (parabolic sub-step)
 
@@ -44,7 +45,7 @@ struct ViscousFlux {
       for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, k, j, i, t);
     const double div = du[0][0] + du[1][1] + du[2][2];
     double energy = 0.0;
-    const bool wall = D == 2 && (k == kbot || k == ktop);
+    const bool wall = D == 2 && walls.at(k);
     // A parabolic sub-step finds the inviscid wall flux of its state at the wall faces
     // (inviscid_wall_flux): the bound of the wall rule below. Everything else starts from zero.
     const double inviscid_wall = !add && wall ? F(IMZ, k, j, i) : 0.0;
@@ -60,22 +61,17 @@ struct ViscousFlux {
     }
     double q = -kap * grad(PT, k, j, i, D);
     if (wall) {
-      // A wall can only push: the *total* normal momentum flux (the inviscid wall pressure plus
-      // the viscous normal stress -(lambda + 4mu/3) du_z/dz) is clipped at >= 0, or a layer
-      // lifting off the plate would be pulled back by its own viscous stress. A parabolic sub-step
-      // owns only the viscous part: it gets max(inviscid + viscous, 0) - inviscid, the same rule
-      // on its own state (the viscous pull may cancel the pressure, never exceed it). The wall is
-      // at rest, so it does no work whatever force it exerts: no stress-work flux through it (the
-      // mirrored ghosts make it zero already; written out so the clip cannot change it).
-      F(IMZ, k, j, i) = dmax(inviscid_wall + F(IMZ, k, j, i), 0.0) - inviscid_wall;
+      // The wall only pushes and does no work (boundary/wall_faces.hpp): the total normal momentum
+      // flux (the inviscid wall pressure plus the viscous normal stress -(lambda + 4mu/3) du_z/dz)
+      // is clipped at >= 0, and no stress-work flux goes through it (the mirrored ghosts make it
+      // zero already; written out so the clip cannot change it).
+      F(IMZ, k, j, i) = wall_viscous_normal_flux(inviscid_wall, F(IMZ, k, j, i));
       energy = 0.0;
-    }
-    if (D == 2 && sink && wall) {
-      // Inelastic wall (brief §4): energy flux (1 - e_w^2) g0 n T sqrt(T/(2 pi)) into the wall.
-      const int kin = k == kbot ? k : k - 1;
-      const double n = W(PN, kin, j, i), T = W(PT, kin, j, i);
-      const double out = sink_coeff * g.g0(g.volume_fraction(n)) * n * T * kmath::sqrt(T);
-      q = k == kbot ? -out : out;
+      if (sink.on) {
+        const int kin = k == walls.plate ? k : k - 1;
+        const double out = sink.energy_flux(g, W(PN, kin, j, i), W(PT, kin, j, i));
+        q = k == walls.plate ? -out : out;
+      }
     }
     F(IEN, k, j, i) += energy + q;
   }
@@ -88,9 +84,8 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
   ViscousFlux<D> k{f.W, f.F[D], gr.faces(D),
                    {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
                     gr.active(2) ? 1.0 / gr.dz : 0.0},
-                   walls && p.walls.thermal == WallThermal::inelastic,
-                   (1.0 - p.walls.e_wall * p.walls.e_wall) / std::sqrt(2.0 * kPi),
-                   walls ? gr.gz : -1, walls ? gr.gz + gr.nz : -1, p.granular, p.add_to_inviscid};
+                   InelasticWall::of(p.walls, walls), walls ? WallFaces::of(gr, true) : WallFaces{}, p.granular,
+                   p.add_to_inviscid};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
   for_each_cell(names[D], k.faces, k);
 }
