@@ -13,3 +13,7 @@ if(GRANHYDRO_SHELLCHECK)
   add_test(NAME scripts.gpu_check_shellcheck COMMAND ${GRANHYDRO_SHELLCHECK} -x ${PROJECT_SOURCE_DIR}/scripts/gpu-check.sh)
   set_tests_properties(scripts.gpu_check_shellcheck PROPERTIES LABELS scripts TIMEOUT 60)
 endif()
+# The CI format check (scripts/format.sh --check) can fail: a misformatted file is caught.
+add_test(NAME scripts.format_check_catches_a_misformatted_file
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.format_check_catches_a_misformatted_file PROPERTIES LABELS scripts TIMEOUT 60)
