@@ -5,6 +5,8 @@ target_link_libraries(granhydro_app PUBLIC granhydro_kernels granhydro_config gr
 
 add_executable(granhydro main.cpp)
 target_link_libraries(granhydro PRIVATE granhydro_app CLI11::CLI11 granhydro_warnings)
+# build/<preset>/src/granhydro, where the README, the scripts and the tests look for it
+set_target_properties(granhydro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src)
 # Its objects are host code, but its link pulls in the kernels: Kokkos's link options (-fopenmp;
 # in a CUDA build -DKOKKOS_DEPENDENCE, which sends the link through nvcc_wrapper) go on the link
 # line only. (A PRIVATE dependency's link options do not travel through $<LINK_ONLY:>.)
