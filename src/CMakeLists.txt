@@ -14,11 +14,17 @@ set(GRANHYDRO_CORE_SOURCES
   boundary/walls.cpp
   diagnostics/totals.cpp
   diagnostics/snapshot_fields.cpp
-  driver/initial_state.cpp
+  problems/problem.cpp
+  problems/shaken_layer.cpp
+  problems/riemann.cpp
+  problems/uniform.cpp
+  problems/sound_wave.cpp
+  problems/shear_wave.cpp
   driver/simulation.cpp
   driver/split_step.cpp
   version_info.cpp
   config/config_file.cpp
+  config/problem_checks.cpp
   io/snapshot.cpp
   io/checkpoint.cpp
   io/hdf5_util.cpp

@@ -33,6 +33,8 @@ granhydro_add_tests(unit_tests unit 120
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/io/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tests.cmake)
+# The problem set-ups (src/problems/) and the Riemann configs run from the command line.
+include(${CMAKE_CURRENT_SOURCE_DIR}/problems/tests.cmake)
 
 granhydro_add_tests(verification_tests verification 600
   verification/test_conservation.cpp

@@ -9,6 +9,7 @@
 // adding one row there (and to the hand-written member list of tests/config/test_config_file.cpp,
 // whose round-trip test then fails until the row exists).
 #include "granhydro/config/config_file.hpp"
+#include "problem_checks.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -81,6 +82,16 @@ const Choices& choices_for(InitProfile) {
                          {"uniform", int(InitProfile::uniform)}};
   return c;
 }
+const Choices& choices_for(ProblemKind) {
+  static const Choices c{{"shaken_layer", int(ProblemKind::shaken_layer)}, {"riemann", int(ProblemKind::riemann)},
+                         {"uniform", int(ProblemKind::uniform)}, {"sound_wave", int(ProblemKind::sound_wave)},
+                         {"shear_wave", int(ProblemKind::shear_wave)}};
+  return c;
+}
+const Choices& choices_for(Axis) {
+  static const Choices c{{"x", int(Axis::x)}, {"y", int(Axis::y)}, {"z", int(Axis::z)}};
+  return c;
+}
 
 FieldRef to_ref(int& x) { return &x; }
 FieldRef to_ref(long& x) { return &x; }
@@ -140,6 +151,12 @@ const std::vector<SectionDef>& sections() {
       {"floors", "Positivity floors on the volume fraction and the temperature."},
       {"numerics", "Time integration, reconstruction, fluxes and time-step control."},
       {"init", "The initial state."},
+      {"problem",
+       "The problem set-up (docs/problems.md): the shaken layer of [init], or a verification state of "
+       "brief 9. Each problem reads only its own keys. Checked against the grid after all overrides, "
+       "for the chosen problem only: direction must have more than one cell, position must lie inside "
+       "the box, a wave needs a periodic direction (along z: grid.periodic_z) and at least 4 cells per "
+       "wavelength."},
       {"run", "When the run stops."},
       {"output", "Snapshots, history, checkpoints and progress reports."},
   };
@@ -241,6 +258,58 @@ const std::vector<KeyDef>& key_table() {
       // The upper end of seed is TOML's: integers are signed 64-bit.
       {"init", "seed", ge(0), any(), "-",
        "random seed: the same seed gives the same perturbation on every backend", GH_FIELD(init.seed)},
+      // [problem] (the checks against the grid: config/problem_checks.cpp)
+      {"problem", "name", any(), any(), "-",
+       "shaken_layer: the [init] layer; riemann: the left and right states either side of position; "
+       "uniform: the state (nu, ux, uy, uz, T) everywhere; sound_wave: a travelling adiabatic sound wave on "
+       "it; shear_wave: a transverse velocity wave on it, which viscosity damps in place",
+       GH_FIELD(problem.name)},
+      {"problem", "direction", any(), any(), "-",
+       "riemann: the normal of the interface; sound_wave, shear_wave: the direction the wave varies along",
+       GH_FIELD(problem.direction)},
+      {"problem", "position", gt(0), any(), "sigma",
+       "riemann: the interface's coordinate along direction, inside the box; a cell whose centre lies "
+       "below it holds the left state",
+       GH_FIELD(problem.position)},
+      {"problem", "left_nu", gt(0), lt_key("granular.nu_max"), "-", "riemann: volume fraction of the left state",
+       GH_FIELD(problem.left.nu)},
+      {"problem", "left_ux", any(), any(), "sigma/t0", "riemann: velocity of the left state, x component",
+       GH_FIELD(problem.left.ux)},
+      {"problem", "left_uy", any(), any(), "sigma/t0", "riemann: velocity of the left state, y component",
+       GH_FIELD(problem.left.uy)},
+      {"problem", "left_uz", any(), any(), "sigma/t0", "riemann: velocity of the left state, z component",
+       GH_FIELD(problem.left.uz)},
+      {"problem", "left_T", gt(0), any(), "M g sigma", "riemann: temperature of the left state",
+       GH_FIELD(problem.left.T)},
+      {"problem", "right_nu", gt(0), lt_key("granular.nu_max"), "-", "riemann: volume fraction of the right state",
+       GH_FIELD(problem.right.nu)},
+      {"problem", "right_ux", any(), any(), "sigma/t0", "riemann: velocity of the right state, x component",
+       GH_FIELD(problem.right.ux)},
+      {"problem", "right_uy", any(), any(), "sigma/t0", "riemann: velocity of the right state, y component",
+       GH_FIELD(problem.right.uy)},
+      {"problem", "right_uz", any(), any(), "sigma/t0", "riemann: velocity of the right state, z component",
+       GH_FIELD(problem.right.uz)},
+      {"problem", "right_T", gt(0), any(), "M g sigma", "riemann: temperature of the right state",
+       GH_FIELD(problem.right.T)},
+      {"problem", "nu", gt(0), lt_key("granular.nu_max"), "-",
+       "uniform: the volume fraction; sound_wave, shear_wave: that of the state the wave travels on",
+       GH_FIELD(problem.state.nu)},
+      {"problem", "ux", any(), any(), "sigma/t0", "uniform, waves: velocity of the state, x component",
+       GH_FIELD(problem.state.ux)},
+      {"problem", "uy", any(), any(), "sigma/t0", "uniform, waves: velocity of the state, y component",
+       GH_FIELD(problem.state.uy)},
+      {"problem", "uz", any(), any(), "sigma/t0", "uniform, waves: velocity of the state, z component",
+       GH_FIELD(problem.state.uz)},
+      {"problem", "T", gt(0), any(), "M g sigma", "uniform, waves: temperature of the state",
+       GH_FIELD(problem.state.T)},
+      {"problem", "amplitude", gt(0), le(0.5), "-",
+       "sound_wave: the relative pressure amplitude dp/p (dn/n and dT/T follow from the adiabat, both "
+       "smaller); shear_wave: the transverse velocity amplitude over the sound speed, du/c (x -> uy, "
+       "y -> uz, z -> ux)",
+       GH_FIELD(problem.amplitude)},
+      {"problem", "modes", ge(1), le(100000), "-",
+       "sound_wave, shear_wave: whole wavelengths in the box along direction (wavelength = L/modes)",
+       GH_FIELD(problem.modes)},
       // [run]
       {"run", "cycles", ge(0), any(), "cycles", "plate cycles to run (when drive.g > 0 and drive.Gamma > 0)",
        GH_FIELD(run.cycles)},
@@ -918,6 +987,10 @@ void check_config(const SimConfig& c, const SetMap* set) {
     if (d.lo.other) check_against_other(d, d.lo, true, c, set);
     if (d.hi.other) check_against_other(d, d.hi, false, c, set);
   }
+  check_problem(c, [set](const char* key) {
+    const auto it = set ? set->find(find_key(key)) : SetMap::const_iterator{};
+    return set && it != set->end() ? it->second.where : std::string();
+  });
 }
 
 // The state of one parse: the config so far and where each key was set.

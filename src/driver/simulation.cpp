@@ -8,6 +8,7 @@
 #include "granhydro/numerics/positivity.hpp"
 #include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/update.hpp"
+#include "granhydro/problems/problem.hpp"
 
 namespace granhydro {
 

@@ -70,6 +70,26 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME_DOUBLE(init.nu0);
   GH_SAME_DOUBLE(init.perturbation);
   GH_SAME(init.seed);
+  GH_SAME(problem.name);
+  GH_SAME(problem.direction);
+  GH_SAME_DOUBLE(problem.position);
+  GH_SAME_DOUBLE(problem.left.nu);
+  GH_SAME_DOUBLE(problem.left.ux);
+  GH_SAME_DOUBLE(problem.left.uy);
+  GH_SAME_DOUBLE(problem.left.uz);
+  GH_SAME_DOUBLE(problem.left.T);
+  GH_SAME_DOUBLE(problem.right.nu);
+  GH_SAME_DOUBLE(problem.right.ux);
+  GH_SAME_DOUBLE(problem.right.uy);
+  GH_SAME_DOUBLE(problem.right.uz);
+  GH_SAME_DOUBLE(problem.right.T);
+  GH_SAME_DOUBLE(problem.state.nu);
+  GH_SAME_DOUBLE(problem.state.ux);
+  GH_SAME_DOUBLE(problem.state.uy);
+  GH_SAME_DOUBLE(problem.state.uz);
+  GH_SAME_DOUBLE(problem.state.T);
+  GH_SAME_DOUBLE(problem.amplitude);
+  GH_SAME(problem.modes);
   GH_SAME_DOUBLE(run.cycles);
   GH_SAME_DOUBLE(run.t_end);
   GH_SAME(run.max_steps);
@@ -86,7 +106,7 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
 #undef GH_SAME_DOUBLE
   return d;
 }
-constexpr std::size_t kMembers = 50;
+constexpr std::size_t kMembers = 70;
 
 // A valid config in which every member differs from the default, with values that are hard to
 // print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
@@ -131,6 +151,16 @@ SimConfig every_member_changed() {
   c.init.nu0 = 0.3;
   c.init.perturbation = 0.0;
   c.init.seed = std::uint64_t(std::numeric_limits<std::int64_t>::max());
+  // A shear wave along z (periodic, 100000 cells) is valid in this box; position is not checked
+  // for it, the states only against their own ranges.
+  c.problem.name = ProblemKind::shear_wave;
+  c.problem.direction = Axis::z;
+  c.problem.position = 0.1 + 0.2;
+  c.problem.left = FlowState{0.6399999999999999, -1.0 / 3.0, 2.5e-300, -0.0, 1e300};
+  c.problem.right = FlowState{5e-324, 1e15, -7.25, 3.0, 0.125};
+  c.problem.state = FlowState{0.2, 0.7, -0.1, 1e-9, 2.0 / 3.0};
+  c.problem.amplitude = 0.5;
+  c.problem.modes = 25000;
   c.run.cycles = 2.75;
   c.run.t_end = 123.456;
   c.run.max_steps = 1000000000000L;
@@ -210,7 +240,7 @@ TEST(ConfigRoundTrip, ToTomlWritesEveryKeyAsToml) {
     headers += !line.empty() && line[0] == '[';
   }
   EXPECT_EQ(assignments, kMembers);
-  EXPECT_EQ(headers, 9u);
+  EXPECT_EQ(headers, 10u);
 }
 
 TEST(ConfigRoundTrip, StringEscapesAreWrittenAsToml) {
@@ -330,11 +360,11 @@ TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
   EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
             "x.toml:1: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
             "floors, "
-            "numerics, init, run, output)");
+            "numerics, init, problem, run, output)");
   EXPECT_EQ(
       parse_error("[plotting]\n"),
       "x.toml:1: unknown section [plotting] (sections: grid, granular, drive, walls, floors, numerics, init, "
-      "run, output)");
+      "problem, run, output)");
 }
 
 TEST(ConfigMessages, WrongTypes) {
@@ -385,7 +415,7 @@ TEST(ConfigMessages, StructureErrors) {
   EXPECT_EQ(parse_error("[grid.sub]\n"),
             "x.toml:1: nested tables are not supported: [grid.sub] (sections: grid, granular, drive, walls, "
             "floors, "
-            "numerics, init, run, output)");
+            "numerics, init, problem, run, output)");
   EXPECT_EQ(parse_error("[[grid]]\n"), "x.toml:1: arrays of tables are not supported: [[grid]]");
   EXPECT_EQ(parse_error("[grid\n"), "x.toml:1: unterminated section header '[grid'");
   EXPECT_EQ(parse_error("[grid]\nsub.nx = 3\n"),
@@ -453,7 +483,7 @@ TEST(ConfigOverrides, BadOverridesNameTheOverride) {
        "periodic_z)"},
       {"gird.nx=3",
        "--set gird.nx=3: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, "
-       "walls, floors, numerics, init, run, output)"},
+       "walls, floors, numerics, init, problem, run, output)"},
       {"grid.nx=abc",
        "--set grid.nx=abc: grid.nx = abc: must be an integer in [1, 100000] (got a bare word)"},
       {"grid.nx=3.5", "--set grid.nx=3.5: grid.nx = 3.5: must be an integer in [1, 100000] (got a float)"},
@@ -521,6 +551,22 @@ TEST(ConfigFile, ReadsTheFileThenTheOverrides) {
 
 TEST(ConfigValidate, AcceptsTheDefaults) { EXPECT_NO_THROW(granhydro::validate(SimConfig{})); }
 
+// problem.position is checked against the box only for the Riemann problem: a shaken layer in a
+// small box keeps the (then outside) default.
+TEST(ConfigValidate, ChecksOnlyTheChosenProblemsKeys) {
+  SimConfig c;
+  c.grid.Lx = 10.0;
+  c.grid.nx = 2;
+  EXPECT_NO_THROW(granhydro::validate(c));
+  c.problem.name = granhydro::ProblemKind::uniform;
+  EXPECT_NO_THROW(granhydro::validate(c));
+  EXPECT_EQ(parse_error("[grid]\nLx = 10\n[problem]\nname = \"riemann\"\n"),
+            "x.toml:2: problem.position = 84.0 is out of range: must be a number in (0, grid.Lx) for "
+            "problem.direction = \"x\"; grid.Lx = 10.0");
+  EXPECT_EQ(parse_error("", {"problem.name=riemann", "problem.position=-1"}),
+            "--set problem.position=-1: problem.position = -1 is out of range: must be a number > 0");
+}
+
 TEST(ConfigValidate, RejectsBadMembers) {
   using namespace granhydro;
   const std::vector<std::pair<std::function<void(SimConfig&)>, std::string>> cases = {
@@ -546,6 +592,21 @@ TEST(ConfigValidate, RejectsBadMembers) {
        "integer)"},
       {[](SimConfig& c) { c.output.history_steps = -1; },
        "output.history_steps = -1 is out of range: must be an integer >= 0"},
+      {[](SimConfig& c) {
+         c.problem.name = ProblemKind::riemann;
+         c.grid.Lx = 10.0;
+       },
+       "problem.position = 84.0 is out of range: must be a number in (0, grid.Lx) for problem.direction = \"x\"; "
+       "grid.Lx = 10.0"},
+      {[](SimConfig& c) {
+         c.problem.name = ProblemKind::sound_wave;
+         c.problem.direction = Axis::z;
+         c.grid.periodic_z = true;
+         c.problem.modes = 41;
+       },
+       "problem.modes = 41 is out of range: a wavelength needs at least 4 cells, so at most 40 for grid.nz = 160"},
+      {[](SimConfig& c) { c.problem.state.T = 0.0; },
+       "problem.T = 0.0 is out of range: must be a number > 0"},
   };
   for (const auto& [change, expected] : cases) {
     SimConfig c;

@@ -20,6 +20,10 @@ enum class Riemann { hll, rusanov };        // approximate Riemann flux of the i
 enum class WallSlip { no_slip, free_slip }; // tangential velocity condition at plate and ceiling
 enum class WallThermal { adiabatic, inelastic };  // dT/dz = 0, or the inelastic-wall energy sink
 enum class InitProfile { hydrostatic, uniform };   // brief §9.3 elastic layer, or a uniform state
+// The problem set-up of a run (src/problems/, docs/problems.md): the shaken layer of [init], or one of
+// the verification states of brief §9 (a Riemann problem, a uniform state, a linear wave).
+enum class ProblemKind { shaken_layer, riemann, uniform, sound_wave, shear_wave };
+enum class Axis { x, y, z };  // a coordinate direction: 0, 1, 2 as the grid counts them
 
 // The constitutive model's parameters (physics/granular.hpp's Granular is built from these). Their
 // defaults are SimConfig's, the one place each is set.
@@ -90,6 +94,27 @@ struct InitConfig {
   std::uint64_t seed = 1;      // same seed, same perturbation, on every backend
 };
 
+// A primitive state of the gas: volume fraction, velocity, temperature.
+struct FlowState {
+  double nu;          // volume fraction, 0 < nu < nu_max
+  double ux, uy, uz;  // velocity
+  double T;           // granular temperature, > 0
+};
+
+// The [problem] keys. Each problem reads only its own (docs/problems.md lists which).
+struct ProblemConfig {
+  ProblemKind name = ProblemKind::shaken_layer;
+  Axis direction = Axis::x;  // riemann: the interface's normal; waves: the direction they travel
+  double position = 84.0;    // riemann: the interface's coordinate along direction (the default box's middle in x)
+  // riemann: the states below and above position. The defaults are Sod's ratios (density 8, pressure
+  // 10 in the dilute limit) at a granular density.
+  FlowState left{0.1, 0.0, 0.0, 0.0, 1.0};
+  FlowState right{0.0125, 0.0, 0.0, 0.0, 0.8};
+  FlowState state{0.1, 0.0, 0.0, 0.0, 1.0};  // uniform: the state; waves: the state they travel on
+  double amplitude = 1e-3;  // sound_wave: dp/p; shear_wave: du/c
+  int modes = 1;            // waves: wavelengths in the box along direction
+};
+
 struct RunControl {
   double cycles = 10.0;    // plate cycles to run (when drive.g > 0 and Gamma > 0)
   double t_end = 0.0;      // or a time to run to; used when > 0
@@ -118,6 +143,7 @@ struct SimConfig {
   FloorConfig floors;
   NumericsConfig numerics;
   InitConfig init;
+  ProblemConfig problem;
   RunControl run;
   OutputConfig output;
 };

@@ -135,8 +135,4 @@ class Simulation {
   KernelTimes times_;
 };
 
-// The configured initial state (hydrostatic layer or uniform, seeded perturbation) on the host.
-void initial_state(const SimConfig& cfg, const Grid& grid, Kokkos::View<double****, Kokkos::LayoutRight,
-                   Kokkos::HostSpace> U);
-
 }  // namespace granhydro

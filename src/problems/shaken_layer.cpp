@@ -1,28 +1,18 @@
-// Initial states: the elastic hydrostatic layer of brief §9.3 (or a uniform gas) with a seeded
-// random perturbation of n. The perturbation is a hash of (seed, global cell index), so it is the
-// same on every backend and for every thread count.
+// The shaken layer's initial state (the default problem): the elastic hydrostatic layer of brief
+// §9.3 holding the layer's mass, or a uniform gas at init.nu0 (init.profile), at rest at init.T0,
+// with the seeded random perturbation of n (problems/seeded_noise.hpp). Moved here unchanged from
+// the driver: restart and regression tests compare its states byte for byte.
 #include <cmath>
 #include <cstdint>
 
-#include "granhydro/driver/simulation.hpp"
+#include "granhydro/mesh/fields.hpp"
 #include "granhydro/physics/hydrostatic.hpp"
+#include "granhydro/problems/problem.hpp"
+#include "granhydro/problems/seeded_noise.hpp"
 
 namespace granhydro {
-namespace {
 
-// SplitMix64: a counter-based generator, uniform in [0, 1).
-double uniform01(std::uint64_t seed, std::uint64_t index) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return double(z >> 11) * (1.0 / 9007199254740992.0);
-}
-
-}  // namespace
-
-void initial_state(const SimConfig& cfg, const Grid& gr,
-                   Kokkos::View<double****, Kokkos::LayoutRight, Kokkos::HostSpace> U) {
+void set_shaken_layer(const SimConfig& cfg, const Grid& gr, HostView U) {
   const Granular& g = cfg.granular;
   const InitConfig& in = cfg.init;
   const double n_floor = g.number_density(cfg.floors.nu_floor);
@@ -36,8 +26,7 @@ void initial_state(const SimConfig& cfg, const Grid& gr,
                                : g.number_density(in.nu0);
     for (int j = 0; j < gr.ny; ++j)
       for (int i = 0; i < gr.nx; ++i) {
-        const std::uint64_t id = (std::uint64_t(k) * gr.ny + j) * gr.nx + i;
-        const double n = n_row * (1.0 + in.perturbation * (2.0 * uniform01(in.seed, id) - 1.0));
+        const double n = perturbed(n_row, in.perturbation, in.seed, cell_id(gr, i, j, k));
         U(IDN, k + gr.gz, j + gr.gy, i + gr.gx) = n;
         mass += n;
       }
