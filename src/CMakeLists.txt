@@ -24,7 +24,12 @@ set(GRANHYDRO_KERNEL_SOURCES
   boundary/walls.cpp
   diagnostics/totals.cpp
   diagnostics/snapshot_fields.cpp
-  driver/initial_state.cpp
+  problems/problem.cpp
+  problems/shaken_layer.cpp
+  problems/riemann.cpp
+  problems/uniform.cpp
+  problems/sound_wave.cpp
+  problems/shear_wave.cpp
   driver/simulation.cpp
   driver/split_step.cpp
   driver/campaign.cpp
