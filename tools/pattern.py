@@ -31,14 +31,17 @@ import side_view  # noqa: E402  (read_snapshot)
 # cycles: snapshots are written at the first step past the target time, a tiny fraction of a cycle.
 CYCLE_TOLERANCE = 0.02
 
-# 2D classifier (docs/analysis.md, "Stripes, squares, hexagons"). A second wavevector counts when
-# it lies on the ring |k| = |k1| within RING_TOLERANCE (relative) and within ANGLE_TOLERANCE
-# degrees of the angle it should have; "similar power" means at least SIMILAR_POWER times the
-# power of the dominant wavevector k1. The grid only holds wavevectors (2 pi i/Lx, 2 pi j/Ly),
-# so a hexagon's 60-degree partners are represented only approximately: (4, 7) against (8, 0) is
-# 60.3 degrees and 0.8% longer; the tolerances leave room for that on boxes of a few wavelengths.
+# 2D classifier (docs/analysis.md, "Stripes, squares, hexagons"). The pattern's wavevectors are
+# the local maxima of the power spectrum; one is a partner of the strongest, k1, when it carries
+# at least SIMILAR_POWER times k1's power, lies on the ring |k| = |k1| within RING_TOLERANCE
+# (relative, or one grid step of k if that is more) and its direction, as a line (±k are one
+# mode), is within ANGLE_TOLERANCE of 60, 90 or 120 degrees from k1's. 15 degrees is half the 30
+# between 60 and 90: each partner is given to the nearest of the three ideal angles. So wide a
+# window is needed because a periodic box only holds the wavevectors (2 pi i/Lx, 2 pi j/Ly): with
+# 3 wavelengths per box a hexagon must be drawn on (3, 0), (-1, 3), (-2, -3), partners 11.6 and
+# 3.7 degrees and 5% and 20% off the ideal.
 RING_TOLERANCE = 0.15
-ANGLE_TOLERANCE = 10.0
+ANGLE_TOLERANCE = 15.0
 SIMILAR_POWER = 0.5
 # Below this cosine amplitude of the dominant wavevector, relative to H, the layer is called flat.
 FLAT_AMPLITUDE = 0.01
@@ -189,7 +192,8 @@ def spectrum_2d(m, dx, dy):
 
 def _neighbourhood_sum(power):
     """Each bin's power plus its 8 neighbours' (periodic): a wavevector that falls between grid
-    points leaks into its neighbours, so its power is counted over the 3 x 3 block."""
+    points (a field that is not periodic in the box) leaks into its neighbours, so the power of a
+    spectral peak is counted over the 3 x 3 block around it."""
     total = np.zeros_like(power)
     for sj in (-1, 0, 1):
         for si in (-1, 0, 1):
@@ -197,36 +201,47 @@ def _neighbourhood_sum(power):
     return total
 
 
+def _local_maxima(power):
+    """Mask of the bins at least as strong as their 8 neighbours (periodic) and non-zero."""
+    peak = power > 0
+    for sj in (-1, 0, 1):
+        for si in (-1, 0, 1):
+            if sj or si:
+                peak &= power >= np.roll(np.roll(power, sj, axis=0), si, axis=1)
+    return peak
+
+
 def classify_pattern(m, dx, dy, ring_tolerance=RING_TOLERANCE, angle_tolerance=ANGLE_TOLERANCE,
                      similar_power=SIMILAR_POWER, flat_amplitude=FLAT_AMPLITUDE):
     """'stripes', 'squares', 'hexagons' or 'flat' for the column mass m(x, y) of shape (ny, nx).
 
-    k1 is the wavevector of the largest power. On the ring |k| = |k1| (± ring_tolerance), the
-    strongest wavevector within angle_tolerance of 90 degrees from k1 (as a line: ±k are one
-    mode), and the strongest within it of 60 and of 120 degrees, are compared with k1's power:
-      hexagons  if both the 60- and the 120-degree partners have >= similar_power x P(k1);
-      squares   otherwise, if the 90-degree partner has >= similar_power x P(k1);
+    k1 is the strongest wavevector. Its partners (module constants above) are the other spectral
+    peaks on its ring with >= similar_power x its power, each assigned to 60, 90 or 120 degrees:
+      hexagons  if there are partners at both 60 and 120 degrees (three wavevectors at 60);
+      squares   otherwise, if there is a partner at 90 degrees (two orthogonal wavevectors);
       stripes   otherwise (the power sits in the single wavevector ±k1);
       flat      if k1's cosine amplitude is below flat_amplitude x H.
-    Powers are 3 x 3 block sums around each bin. Returns (label, details dict)."""
+    Powers are 3 x 3 block sums around each peak. Returns (label, details): k1, its wavelength and
+    amplitude/H, and ratio_60, ratio_90, ratio_120, the strongest peak's power at each angle
+    (on the ring, any power) over k1's."""
     m = np.asarray(m, dtype=np.float64)
     depth = m.mean()
     power, kx, ky = spectrum_2d(m, dx, dy)
     block = _neighbourhood_sum(power)
     j1, i1 = np.unravel_index(int(np.argmax(power)), power.shape)
     k1 = np.array([kx[i1], ky[j1]])
-    p1 = block[j1, i1]
-    details = {"k1": (float(k1[0]), float(k1[1])), "wavelength": 2 * math.pi / math.hypot(*k1) if p1 > 0 else math.inf,
+    p1, r1 = block[j1, i1], math.hypot(*k1)
+    details = {"k1": (float(k1[0]), float(k1[1])), "wavelength": 2 * math.pi / r1 if r1 > 0 else math.inf,
                "amplitude": 2 * math.sqrt(p1) / depth if depth > 0 else math.nan}
     kxx, kyy = np.meshgrid(kx, ky)
-    radius = np.hypot(kxx, kyy)
-    on_ring = np.abs(radius - math.hypot(*k1)) <= ring_tolerance * math.hypot(*k1)
+    step = 2 * math.pi / min(m.shape[1] * dx, m.shape[0] * dy)  # the coarser grid step of k
+    tolerance = max(ring_tolerance * r1, step)
+    peaks = _local_maxima(power) & (np.abs(np.hypot(kxx, kyy) - r1) <= tolerance)
     # direction of each wavevector relative to k1, as a line: in [0, 180) degrees
     relative = (np.degrees(np.arctan2(kyy, kxx) - math.atan2(k1[1], k1[0]))) % 180.0
     for angle in (60.0, 90.0, 120.0):
-        window = on_ring & (np.abs(relative - angle) <= angle_tolerance)
-        ratio = float(block[window].max() / p1) if window.any() and p1 > 0 else 0.0
-        details[f"ratio_{int(angle)}"] = ratio
+        window = peaks & (np.abs(relative - angle) <= angle_tolerance)
+        details[f"ratio_{int(angle)}"] = float(block[window].max() / p1) if window.any() and p1 > 0 else 0.0
     if not details["amplitude"] >= flat_amplitude:
         label = "flat"
     elif min(details["ratio_60"], details["ratio_120"]) >= similar_power:
@@ -299,8 +314,8 @@ def _fmt(x, spec=".4g"):
     return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
 
 
-def print_report(records, modes, out=sys.stdout):
-    w = out.write
+def print_report(records, modes, out=None):
+    w = (out or sys.stdout).write
     head = f"{'snapshot':>16} {'cycle':>7} {'phase':>5} {'H':>6} {'n':>3} {'lambda':>7} {'lambda*':>7}" \
            f" {'band':>13}  " + " ".join(f"{'A' + str(k):>8}" for k in range(1, modes + 1))
     w("# A_k = |m_k|/H, the cosine amplitude of mode k of the column mass, relative to H\n" + head + "\n")
