@@ -213,17 +213,19 @@ def _local_maxima(power):
 
 def classify_pattern(m, dx, dy, ring_tolerance=RING_TOLERANCE, angle_tolerance=ANGLE_TOLERANCE,
                      similar_power=SIMILAR_POWER, flat_amplitude=FLAT_AMPLITUDE):
-    """'stripes', 'squares', 'hexagons' or 'flat' for the column mass m(x, y) of shape (ny, nx).
+    """'stripes', 'squares', 'hexagons', 'mixed' or 'flat' for the column mass m(x, y), shape (ny, nx).
 
     k1 is the strongest wavevector. Its partners (module constants above) are the other spectral
     peaks on its ring with >= similar_power x its power, each assigned to 60, 90 or 120 degrees:
       hexagons  if there are partners at both 60 and 120 degrees (three wavevectors at 60);
       squares   otherwise, if there is a partner at 90 degrees (two orthogonal wavevectors);
+      mixed     otherwise, if any other peak on the ring has >= similar_power x P(k1) (e.g. two
+                wavevectors at 60 degrees without the third: rhombs);
       stripes   otherwise (the power sits in the single wavevector ±k1);
       flat      if k1's cosine amplitude is below flat_amplitude x H.
     Powers are 3 x 3 block sums around each peak. Returns (label, details): k1, its wavelength and
-    amplitude/H, and ratio_60, ratio_90, ratio_120, the strongest peak's power at each angle
-    (on the ring, any power) over k1's."""
+    amplitude/H, and ratio_60, ratio_90, ratio_120, ratio_other, the strongest peak's power at
+    each angle (on the ring; ratio_other: at any angle but 0) over k1's."""
     m = np.asarray(m, dtype=np.float64)
     depth = m.mean()
     power, kx, ky = spectrum_2d(m, dx, dy)
@@ -239,15 +241,20 @@ def classify_pattern(m, dx, dy, ring_tolerance=RING_TOLERANCE, angle_tolerance=A
     peaks = _local_maxima(power) & (np.abs(np.hypot(kxx, kyy) - r1) <= tolerance)
     # direction of each wavevector relative to k1, as a line: in [0, 180) degrees
     relative = (np.degrees(np.arctan2(kyy, kxx) - math.atan2(k1[1], k1[0]))) % 180.0
-    for angle in (60.0, 90.0, 120.0):
-        window = peaks & (np.abs(relative - angle) <= angle_tolerance)
-        details[f"ratio_{int(angle)}"] = float(block[window].max() / p1) if window.any() and p1 > 0 else 0.0
+    windows = {"60": np.abs(relative - 60.0) <= angle_tolerance, "90": np.abs(relative - 90.0) <= angle_tolerance,
+               "120": np.abs(relative - 120.0) <= angle_tolerance,
+               "other": (relative > angle_tolerance) & (relative < 180.0 - angle_tolerance)}  # any but ±k1
+    for name, window in windows.items():
+        window = window & peaks
+        details["ratio_" + name] = float(block[window].max() / p1) if window.any() and p1 > 0 else 0.0
     if not details["amplitude"] >= flat_amplitude:
         label = "flat"
     elif min(details["ratio_60"], details["ratio_120"]) >= similar_power:
         label = "hexagons"
     elif details["ratio_90"] >= similar_power:
         label = "squares"
+    elif details["ratio_other"] >= similar_power:
+        label = "mixed"  # a second strong wavevector, but not at 90 degrees nor a 60-degree triad
     else:
         label = "stripes"
     details["label"] = label

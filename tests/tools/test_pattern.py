@@ -107,6 +107,7 @@ def lattice(*modes):
 
 
 for name, field in {"hexagons": lattice((3, 0), (-1, 3), (-2, -3)), "squares": lattice((3, 0), (0, 3)),
+                    "mixed": lattice((3, 0), (-1, 3)),  # rhombs: two of the hexagon's three wavevectors
                     "stripes": lattice((3, 0)) + 0.02 * H * rng.standard_normal((n3, n3))}.items():
     label, details = pattern.classify_pattern(field, 1.0, 1.0)
     check(label == name, f"{name} on a 3-wavelength lattice: classified as {label} ({details})")

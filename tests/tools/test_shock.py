@@ -51,6 +51,8 @@ for dz in (0.5, 1.0):
         case = f"dz = {dz}, shock at {z_s}"
         check(abs(r["z_mach"] - z_s) < dz, f"{case}: Ma = 1 crossing at {r['z_mach']}")
         check(abs(r["z_kink"] - z_s) < dz, f"{case}: nu kink at {r['z_kink']}")
+        # nu is piecewise linear about z_s: the centroid of |d2 nu/dz2| puts the kink exactly there
+        check(abs(r["z_kink"] - z_s) < 1e-9, f"{case}: the kink refined to {r['z_kink']}")
         check(not r["landing"] and r["k_dense"] == 0 and r["layer"][0] == 0, f"{case}: compressed layer {r}")
 
 # landing: a pile of 1.2 sigma at rest on the plate (subsonic), above it the dense layer still
