@@ -119,7 +119,8 @@ def figure2(entries, centre, zmax=30.0):
         return None
     nu, attrs = side_view.read_snapshot(rows[0]["path"], "nu")
     m_x = pattern.mass_profile(pattern.column_mass(nu, attrs["dz"]))
-    columns = [("peak", (int(np.argmax(m_x)) + 0.5) * attrs["dx"]), ("valley", (int(np.argmin(m_x)) + 0.5) * attrs["dx"])]
+    columns = [("peak", (int(np.argmax(m_x)) + 0.5) * attrs["dx"]),
+               ("valley", (int(np.argmin(m_x)) + 0.5) * attrs["dx"])]
     fig, axes = plt.subplots(len(rows), 2, figsize=(9, 5.5 * len(rows)), squeeze=False, sharey=True)
     for r, e in enumerate(rows):
         for c, (what, x) in enumerate(columns):
@@ -159,9 +160,12 @@ def figure_maps(entries, centre, fields, signed, wx, wz, title):
         values = values[np.isfinite(values)]
         top = float(np.max(np.abs(values))) if values.size else 1.0
         top = top if top > 0 else 1.0
-        ranges[f] = (-top, top) if f in signed else (0.0, top) if f != "nu" else (NU_COLOURS["vmin"], NU_COLOURS["vmax"])
-    aspect = wz / wx
-    fig, axes = plt.subplots(len(rows), len(fields), figsize=(5.2 * len(fields), 0.9 + len(rows) * max(1.2, 5.2 * aspect)),
+        if f == "nu":
+            ranges[f] = (NU_COLOURS["vmin"], NU_COLOURS["vmax"])
+        else:
+            ranges[f] = (-top, top) if f in signed else (0.0, top)
+    row_height = max(1.2, 5.2 * wz / wx)
+    fig, axes = plt.subplots(len(rows), len(fields), figsize=(5.2 * len(fields), 0.9 + len(rows) * row_height),
                              squeeze=False, sharex=True, sharey=True, layout="constrained")
     for c, f in enumerate(fields):
         cmap = SIGNED_COLOURS if f in signed else "Greys"

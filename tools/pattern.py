@@ -328,7 +328,7 @@ def print_report(records, modes, out=None):
     w("# A_k = |m_k|/H, the cosine amplitude of mode k of the column mass, relative to H\n" + head + "\n")
     for r in records:
         band = f"{r['band'][0]:.2f}-{r['band'][1]:.2f}" if r["stripes"] > 1 else f">{r['band'][0]:.2f}"
-        w(f"{r['name']:>16} {r['cycle']:7.3f} {r['phase']:5.2f} {r['H']:6.3f} {r['stripes']:3d}"
+        w(f"{r['name']:>16} {r['cycle']:7.3f} {round(r['phase'], 2) % 1.0:5.2f} {r['H']:6.3f} {r['stripes']:3d}"
           f" {_fmt(r['lambda'], '7.2f')} {_fmt(r['lambda_star'], '7.3f')} {band:>13}  "
           + " ".join(_fmt(a, "8.2e") for a in r["amplitudes"]) + "\n")
     last = records[-1]

@@ -135,7 +135,8 @@ def figures(t):
     fig.tight_layout()
     out.append(("fig6_pressure_gradients.png", fig))
 
-    fig, ax = _axes(LABELS["dpdx_max"], LABELS["ux"], "horizontal speed against horizontal pressure gradient (BD11 Fig. 7)")
+    fig, ax = _axes(LABELS["dpdx_max"], LABELS["ux"],
+                    "horizontal speed against horizontal pressure gradient (BD11 Fig. 7)")
     _points(ax, t["dpdx_max_mean"], t["ux_mean"], t["dpdx_max_sd"], t["ux_sd"], sub)
     out.append(("fig7_ux_vs_dpdx.png", fig))
 

@@ -10,7 +10,6 @@ synthetic sweep table: every figure is written, non-empty, and readable as a PNG
   a table lacking a column refused with its name.
 """
 import io
-import math
 import os
 import subprocess
 import sys
@@ -104,7 +103,8 @@ t = sweep_figures.read_table(table)
 check(list(t["f_star"]) == sorted(f_star), "rows sorted by f*")
 bars = sweep_figures.lambda_error_bars(t)
 n0 = stripes[0]
-check(abs(bars[0][0] - 0.5 * (box / n0 - box / (n0 + 1))) < 1e-9 and abs(bars[1][0] - 0.5 * (box / (n0 - 1) - box / n0)) < 1e-9,
+check(abs(bars[0][0] - 0.5 * (box / n0 - box / (n0 + 1))) < 1e-9
+      and abs(bars[1][0] - 0.5 * (box / (n0 - 1) - box / n0)) < 1e-9,
       f"lambda* bars of {n0} stripes: {bars[:, 0]}")
 check(abs(sweep_figures.dispersion_fit(0.25) - (1 + 1.1 * 0.25 ** -1.32)) < 1e-12, "the dispersion fit")
 bad = os.path.join(outdir, "bad.csv")

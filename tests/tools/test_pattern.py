@@ -83,13 +83,14 @@ x2 = np.arange(n2) + 0.5
 X, Y = np.meshgrid(x2, x2)
 k = 2 * math.pi * 8 / n2
 noise = 0.02 * H * rng.standard_normal((n2, n2))
+HEXAGON = (0, math.pi / 3, 2 * math.pi / 3)  # directions of the three wavevectors
 cases = {
     "stripes": H * (1 + 0.2 * np.cos(k * X)) + noise,
     "stripes (oblique, weak cross mode)": H * (1 + 0.2 * np.cos(2 * math.pi * (4 * X + 3 * Y) / n2)
                                                 + 0.05 * np.cos(2 * math.pi * (-3 * X + 4 * Y) / n2)) + noise,
     "squares": H * (1 + 0.2 * np.cos(k * X) + 0.17 * np.cos(k * Y)) + noise,
     # off the grid: 60 and 120 degrees from (8, 0) fall between bins and leak
-    "hexagons": H * (1 + 0.15 * sum(np.cos(k * (math.cos(t) * X + math.sin(t) * Y)) for t in (0, math.pi / 3, 2 * math.pi / 3))) + noise,
+    "hexagons": H * (1 + 0.15 * sum(np.cos(k * (math.cos(t) * X + math.sin(t) * Y)) for t in HEXAGON)) + noise,
     "flat": H * (1 + 0.002 * np.cos(k * X)) + 0.0005 * H * rng.standard_normal((n2, n2)),
 }
 for name, field in cases.items():
@@ -118,7 +119,7 @@ check(label == "stripes" and abs(details["wavelength"] - 42) < 1e-9, f"BD11 box:
 # hexagons exactly on the grid: Ly chosen so that (4, 7) is at 60 degrees from (8, 0)
 dy = 7 / (4 * math.sqrt(3))
 Xh, Yh = np.meshgrid(x2, (np.arange(n2) + 0.5) * dy)
-hexa = H * (1 + 0.15 * sum(np.cos(k * (math.cos(t) * Xh + math.sin(t) * Yh)) for t in (0, math.pi / 3, 2 * math.pi / 3)))
+hexa = H * (1 + 0.15 * sum(np.cos(k * (math.cos(t) * Xh + math.sin(t) * Yh)) for t in HEXAGON))
 label, details = pattern.classify_pattern(hexa, 1.0, dy)
 check(label == "hexagons", f"hexagons on the grid (dy = {dy:.4f}): {label} {details}")
 check(min(details["ratio_60"], details["ratio_120"]) > 0.9, f"on-grid hexagons: ratios {details}")
