@@ -167,6 +167,18 @@ check(float(rows[0]["C_1"]) < -0.9 and float(rows[0]["C_2"]) > 0.9, f"CSV correl
 check(rows[-1]["C_1"] == "-", "no partner one cycle after the last snapshot")
 # write_run grows the amplitude as 1 + 0.2 ft: one cycle from ft = 8 multiplies it by 2.8/2.6
 check(abs(float(rows[2]["A5"]) / float(rows[0]["A5"]) - 2.8 / 2.6) < 0.02, f"growth in the CSV {rows[2]['A5']}")
+# a 3D snapshot (BD11's 168 x 10 box): the stripes along y, classified, through the file argument
+snap3d = os.path.join(outdir, "box3d.h5")
+m3 = synthetic_run.stripes_mass(168, 4, 0.3, ny=10, noise=0.01, rng=rng)
+synthetic_run.write_snapshot(snap3d, synthetic_run.layer_fields(m3, 30, 1.0), 250.0)
+buffer = io.StringIO()
+stdout, sys.stdout = sys.stdout, buffer
+try:
+    (box,) = pattern.main([snap3d])
+finally:
+    sys.stdout = stdout
+check(box["stripes"] == 4 and box["pattern"] == "stripes" and "class of the last snapshot: stripes" in buffer.getvalue(),
+      f"3D snapshot: {box['stripes']} stripes, class {box['pattern']}")
 r = subprocess.run([sys.executable, os.path.join(tools, "pattern.py"), run, "--phase", "0.5"],
                    capture_output=True, text=True)
 check(r.returncode == 0 and "snap_000005.h5" in r.stdout and "snap_000004.h5" not in r.stdout,
