@@ -13,7 +13,7 @@ For every snapshot (RUN_DIR: those listed in RUN_DIR/snapshots.txt) the command 
 ft, the phase, H, the stripe count (the dominant Fourier mode along x), lambda = Lx/count,
 lambda* = lambda/H with the box-quantized neighbours, and the mode amplitudes |m_k|/H for
 k = 1..K; then the growth per cycle of the leading modes, the subharmonic correlations
-C(t, t + 1/f) and C(t, t + 2/f), and in 3D the 2D pattern class (stripes, squares, hexagons).
+C(t, t + 1/f) and C(t, t + 2/f) of m and of its dominant mode, and in 3D the 2D pattern class (stripes, squares, hexagons).
 Definitions and thresholds: docs/analysis.md. Importable: every function below, main(argv).
 """
 import argparse
@@ -174,6 +174,20 @@ def subharmonic_correlations(cycles, masses, lags=(1, 2), tolerance=CYCLE_TOLERA
                 pairs.append((float(cycles[a]), float(cycles[b]), pearson(masses[a], masses[b])))
         out[lag] = pairs
     return out
+
+
+def mode_component(m, k):
+    """The mode-k part |c_k| cos(2 pi k x/Lx + arg c_k) of m(x) (m averaged over y first).
+
+    Its correlation between two snapshots is cos of the mode's phase shift: -1 when the mode's
+    peaks become valleys, whatever the pattern's shape. The Pearson C of the whole m is pulled
+    toward 0 by the even harmonics of peaked stripes, which a half-wavelength shift leaves in place:
+    C = (P_even - P_odd)/(P_even + P_odd) for a subharmonic pattern of stripe count n, P_odd the
+    power in the modes n, 3n, 5n, ... and P_even in 2n, 4n, ..."""
+    spectrum = np.fft.rfft(mass_profile(m))
+    keep = np.zeros_like(spectrum)
+    keep[k] = spectrum[k]
+    return np.fft.irfft(keep, n=np.shape(m)[-1])
 
 
 def spectrum_2d(m, dx, dy):
@@ -348,26 +362,34 @@ def print_report(records, modes, out=None):
         w(f"{'cycle':>7} " + " ".join(f"{'k=' + str(k):>8}" for k in lead) + "\n")
         for c in cycles:
             w(f"{c:7.3f} " + " ".join(_fmt(rows[k].get(c, math.nan), "8.3f") for k in lead) + "\n")
-    corr = subharmonic_correlations([r["cycle"] for r in records], [r["m"] for r in records])
-    for lag, pairs in corr.items():
-        if pairs:
-            values = np.array([p[2] for p in pairs])
-            w(f"\nC(t, t + {lag}/f) of m - H: mean {np.nanmean(values):+.3f} over {len(pairs)} pairs; last:"
-              + "".join(f"  {a:.2f}->{b:.2f} {c:+.3f}" for a, b, c in pairs[-4:]) + "\n")
-    return corr
+    cycles = [r["cycle"] for r in records]
+    corr = subharmonic_correlations(cycles, [r["m"] for r in records])
+    n = last["stripes"]
+    corr_mode = subharmonic_correlations(cycles, [mode_component(r["m"], n) for r in records])
+    for what, table in ((f"m - H", corr), (f"mode k = {n} of m", corr_mode)):
+        for lag, pairs in table.items():
+            if pairs:
+                values = np.array([p[2] for p in pairs])
+                w(f"\nC(t, t + {lag}/f) of {what}: mean {np.nanmean(values):+.3f} over {len(pairs)} pairs; last:"
+                  + "".join(f"  {a:.2f}->{b:.2f} {c:+.3f}" for a, b, c in pairs[-4:]) + "\n")
+    return corr, corr_mode
 
 
-def write_csv(path, records, modes, corr):
+def write_csv(path, records, modes, corr, corr_mode):
+    """One row per snapshot; C_L and Cn_L: the correlation of m, and of its dominant mode, with
+    the snapshot L cycles later ('-' if none)."""
     after = {lag: {a: c for a, _, c in pairs} for lag, pairs in corr.items()}
+    after_mode = {lag: {a: c for a, _, c in pairs} for lag, pairs in corr_mode.items()}
     with open(path, "w", newline="") as f:
         out = csv.writer(f)
         out.writerow(["snapshot", "cycle", "phase", "H", "stripes", "lambda", "lambda_star", "band_low",
-                      "band_high"] + [f"A{k}" for k in range(1, modes + 1)] + ["C_1", "C_2", "pattern"])
+                      "band_high"] + [f"A{k}" for k in range(1, modes + 1)] + ["C_1", "C_2", "Cn_1", "Cn_2", "pattern"])
         for r in records:
             out.writerow([r["name"], f"{r['cycle']:.6g}", f"{r['phase']:.6g}", f"{r['H']:.6g}", r["stripes"],
                           f"{r['lambda']:.6g}", f"{r['lambda_star']:.6g}", f"{r['band'][0]:.6g}",
                           f"{r['band'][1]:.6g}"] + [f"{a:.6g}" for a in r["amplitudes"]]
                          + [_fmt(after.get(lag, {}).get(r["cycle"]), ".6g") for lag in (1, 2)]
+                         + [_fmt(after_mode.get(lag, {}).get(r["cycle"]), ".6g") for lag in (1, 2)]
                          + [r["pattern"] or ""])
 
 
@@ -395,9 +417,9 @@ def main(argv=None):
     if not records:
         raise OSError("no snapshots to analyse" + (f" at phase {args.phase}" if args.phase is not None else ""))
     records.sort(key=lambda r: r["cycle"])
-    corr = print_report(records, args.modes)
+    corr, corr_mode = print_report(records, args.modes)
     if args.csv:
-        write_csv(args.csv, records, args.modes, corr)
+        write_csv(args.csv, records, args.modes, corr, corr_mode)
     return records
 
 

@@ -7,7 +7,8 @@
   the mode amplitude within 5% of the one put in; the column mass of a layer integrates to H;
 * stripes, squares and hexagons told apart on 2D fields (on the grid and off it), a flat layer;
 * C(t, t + 1/f) ≈ -1 and C(t, t + 2/f) ≈ +1 for an alternating pattern, +1 for a harmonic one,
-  ≈ 0 for independent noise;
+  ≈ 0 for independent noise; for peaked stripes C of m = (P_even - P_odd)/(P_even + P_odd) of the
+  harmonics' powers, while that of the dominant mode is -1;
 * the command line on a synthetic run folder: the table, the CSV, the exit status.
 """
 import csv
@@ -142,6 +143,18 @@ independent = [H + rng.standard_normal(168) for _ in cycles]
 ci = pattern.subharmonic_correlations(cycles, independent)
 ci = np.array([c for lag in (1, 2) for _, _, c in ci[lag]])
 check(np.abs(ci).max() < 0.35 and abs(ci.mean()) < 0.15, f"independent noise: C = {np.round(ci, 3)}")
+# peaked stripes (the mass gathered in the peaks, as at ft = 0 in the runs): the even harmonics
+# survive a half-wavelength shift, so C of m is well above -1, while the dominant mode's is -1
+x = np.arange(168) + 0.5
+shape = np.exp(3 * np.cos(2 * math.pi * 4 * x / 168))
+peaked = [H * shape / shape.mean() if math.floor(c) % 2 == 0 else H * np.roll(shape, 21) / shape.mean() for c in cycles]
+cp = np.array([c for _, _, c in pattern.subharmonic_correlations(cycles, peaked)[1]])
+cn = np.array([c for _, _, c in pattern.subharmonic_correlations(cycles, [pattern.mode_component(p, 4) for p in peaked])[1]])
+amp = pattern.mode_amplitudes(peaked[0], 84)  # odd: modes 4, 12, 20, ...; even: 8, 16, ...
+odd, even = (amp[3::8] ** 2).sum(), (amp[7::8] ** 2).sum()
+check(np.allclose(cp, (even - odd) / (even + odd), atol=1e-9) and cp.max() > -0.9,
+      f"peaked stripes: C of m = {cp[:2]}, (P_even - P_odd)/(P_even + P_odd) = {(even - odd) / (even + odd):.3f}")
+check(np.allclose(cn, -1, atol=1e-9), f"peaked stripes: C of the dominant mode = {cn[:2]}")
 # jittered snapshot times (written at the first step past the target) still pair
 jitter = cycles + rng.uniform(0, 0.004, cycles.size)
 check(len(pattern.subharmonic_correlations(jitter, alternating)[1]) == len(cycles) - 2, "jittered cycles pair")
@@ -164,6 +177,7 @@ with open(table) as f:
 check(len(rows) == 6 and rows[0]["stripes"] == "5", f"CSV rows {rows[:1]}")
 check(abs(float(rows[0]["lambda_star"]) - 60 / (5 * float(rows[0]["H"]))) < 1e-5, "CSV lambda*")
 check(float(rows[0]["C_1"]) < -0.9 and float(rows[0]["C_2"]) > 0.9, f"CSV correlations {rows[0]}")
+check(float(rows[0]["Cn_1"]) < -0.99 and float(rows[0]["Cn_2"]) > 0.99, f"CSV mode correlations {rows[0]}")
 check(rows[-1]["C_1"] == "-", "no partner one cycle after the last snapshot")
 # write_run grows the amplitude as 1 + 0.2 ft: one cycle from ft = 8 multiplies it by 2.8/2.6
 check(abs(float(rows[2]["A5"]) / float(rows[0]["A5"]) - 2.8 / 2.6) < 0.02, f"growth in the CSV {rows[2]['A5']}")
