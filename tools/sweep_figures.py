@@ -18,7 +18,8 @@ table's folder):
   fig9_dispersion.png          lambda* against f*, with lambda* = 1 + 1.1 f*^-1.32 (BD11 Fig. 9)
 Error bars: the standard deviations of the table; on lambda* the box quantization (half-way to
 the wavelengths of one stripe more and one fewer, tools/pattern.py). Rows whose pattern is not
-subharmonic (subharmonic_corr > SUBHARMONIC) are drawn as open symbols.
+subharmonic (subharmonic_corr > SUBHARMONIC; the column is meant to hold the dominant mode's
+C_n(t, t + 1/f) of tools/pattern.py, -1 for any subharmonic pattern) are drawn as open symbols.
 """
 import argparse
 import csv
