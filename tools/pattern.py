@@ -366,7 +366,7 @@ def print_report(records, modes, out=None):
     corr = subharmonic_correlations(cycles, [r["m"] for r in records])
     n = last["stripes"]
     corr_mode = subharmonic_correlations(cycles, [mode_component(r["m"], n) for r in records])
-    for what, table in ((f"m - H", corr), (f"mode k = {n} of m", corr_mode)):
+    for what, table in (("m - H", corr), (f"mode k = {n} of m", corr_mode)):
         for lag, pairs in table.items():
             if pairs:
                 values = np.array([p[2] for p in pairs])
