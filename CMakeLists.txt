@@ -74,6 +74,7 @@ endif()
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)  # toml++, the TOML reader of src/config/
 
 find_package(Git QUIET)
 set(GRANHYDRO_GIT_COMMIT "unknown")

@@ -1,5 +1,9 @@
 # granhydro_core: the solver library (kernels, boundaries, driver, diagnostics, I/O).
 # The executable in app/ is a thin command-line front end over it.
+
+# granhydro_config: the run configuration, host only (no Kokkos); the core libraries build on it.
+add_subdirectory(config)
+
 set(GRANHYDRO_CORE_SOURCES
   physics/eos_table.cpp
   physics/hydrostatic.cpp
@@ -18,7 +22,6 @@ set(GRANHYDRO_CORE_SOURCES
   driver/simulation.cpp
   driver/split_step.cpp
   version_info.cpp
-  config/config_file.cpp
   io/snapshot.cpp
   io/checkpoint.cpp
   io/hdf5_util.cpp
@@ -55,7 +58,7 @@ endif()
 function(granhydro_core_library name)
   add_library(${name} ${GRANHYDRO_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(${name} PUBLIC Kokkos::kokkos PRIVATE granhydro_warnings)
+  target_link_libraries(${name} PUBLIC Kokkos::kokkos granhydro_config PRIVATE granhydro_warnings)
   target_include_directories(${name} PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_link_libraries(${name} PUBLIC ${GRANHYDRO_HDF5_LINK})
 endfunction()

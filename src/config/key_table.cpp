@@ -1,0 +1,204 @@
+// The rows of the key table (key_table.hpp): the sections, the spelling of every enum value, and
+// one row per SimConfig member. Rows of a section stay together, in the order to_toml writes them
+// and docs/config.md lists them.
+#include "key_table.hpp"
+
+#include <type_traits>
+
+namespace granhydro::config {
+namespace {
+
+// The spelling of every enum value; the order is the order shown in messages and docs.
+const Choices& choices_for(Integrator) {
+  static const Choices c{{"euler", int(Integrator::euler)}, {"rk2", int(Integrator::rk2)}};
+  return c;
+}
+const Choices& choices_for(Parabolic) {
+  static const Choices c{{"explicit", int(Parabolic::explicit_stages)}, {"rkl2", int(Parabolic::rkl2)}};
+  return c;
+}
+const Choices& choices_for(Limiter) {
+  static const Choices c{{"minmod", int(Limiter::minmod)}, {"mc", int(Limiter::mc)}};
+  return c;
+}
+const Choices& choices_for(Riemann) {
+  static const Choices c{{"hll", int(Riemann::hll)}, {"rusanov", int(Riemann::rusanov)}};
+  return c;
+}
+const Choices& choices_for(WallSlip) {
+  static const Choices c{{"no_slip", int(WallSlip::no_slip)}, {"free_slip", int(WallSlip::free_slip)}};
+  return c;
+}
+const Choices& choices_for(WallThermal) {
+  static const Choices c{{"adiabatic", int(WallThermal::adiabatic)},
+                         {"inelastic", int(WallThermal::inelastic)}};
+  return c;
+}
+const Choices& choices_for(InitProfile) {
+  static const Choices c{{"hydrostatic", int(InitProfile::hydrostatic)},
+                         {"uniform", int(InitProfile::uniform)}};
+  return c;
+}
+
+FieldRef to_ref(int& x) { return &x; }
+FieldRef to_ref(long& x) { return &x; }
+FieldRef to_ref(std::uint64_t& x) { return &x; }
+FieldRef to_ref(double& x) { return &x; }
+FieldRef to_ref(bool& x) { return &x; }
+FieldRef to_ref(std::string& x) { return &x; }
+template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+FieldRef to_ref(E& e) {
+  return ChoiceRef{&e, &choices_for(E{}),
+                   [](const void* p) { return static_cast<int>(*static_cast<const E*>(p)); },
+                   [](void* p, int v) { *static_cast<E*>(p) = static_cast<E>(v); }};
+}
+
+}  // namespace
+
+// The accessor of a member; a macro because a captureless lambda per row is the whole point.
+#define GH_FIELD(member) [](SimConfig& c) { return to_ref(c.member); }
+
+const std::vector<SectionDef>& sections() {
+  static const std::vector<SectionDef> s{
+      {"grid", "The box and its cells. z is vertical: the plate is at z = 0, the ceiling at z = Lz."},
+      {"granular",
+       "The constitutive model of Bougie & Duckert (2011): Jenkins-Richman transport for "
+       "inelastic hard spheres with the Goldshtein equation of state."},
+      {"drive", "The vibrating plate and gravity."},
+      {"walls", "Boundary conditions at the plate and the ceiling."},
+      {"floors", "Positivity floors on the volume fraction and the temperature."},
+      {"numerics", "Time integration, reconstruction, fluxes and time-step control."},
+      {"init", "The initial state."},
+      {"run", "When the run stops."},
+      {"output", "Snapshots, history, checkpoints and progress reports."},
+  };
+  return s;
+}
+
+// Ranges (documented in docs/config.md, which is generated from this table):
+// sizes are capped at 1e5 cells per direction so that nx*ny*nz cannot overflow an int index
+// silently in a typo like nx = 1000000; volume fractions are strictly inside (0, 1); safety
+// factors are in (0, 1]; everything counted in steps or cycles is >= 0 with 0 meaning "off".
+const std::vector<KeyDef>& key_table() {
+  static const std::vector<KeyDef> t{
+      // [grid]
+      {"grid", "nx", ge(1), le(100000), "cells", "interior cells along x", GH_FIELD(grid.nx)},
+      {"grid", "ny", ge(1), le(100000), "cells",
+       "interior cells along y; 1 is quasi-2D (nx = ny = 1: a column)", GH_FIELD(grid.ny)},
+      {"grid", "nz", ge(1), le(100000), "cells", "interior cells along z", GH_FIELD(grid.nz)},
+      {"grid", "Lx", gt(0), any(), "sigma", "box length along x", GH_FIELD(grid.Lx)},
+      {"grid", "Ly", gt(0), any(), "sigma", "box length along y", GH_FIELD(grid.Ly)},
+      {"grid", "Lz", gt(0), any(), "sigma", "box height: the ceiling's height above the plate",
+       GH_FIELD(grid.Lz)},
+      {"grid", "periodic_z", any(), any(), "-",
+       "true: periodic in z too, no walls at all (verification in periodic boxes)",
+       GH_FIELD(grid.periodic_z)},
+      // [granular]
+      {"granular", "e", gt(0), le(1), "-", "normal restitution coefficient of grain-grain collisions",
+       GH_FIELD(granular.e)},
+      {"granular", "nu_max", gt(0), lt(1), "-", "random close packing: the volume fraction where g0 diverges",
+       GH_FIELD(granular.nu_max)},
+      {"granular", "nu_cap", gt(0), lt_key("granular.nu_max"), "-",
+       "g0 is exact up to nu_cap and continued linearly past it (C1), which keeps it finite past nu_max",
+       GH_FIELD(granular.nu_cap)},
+      {"granular", "sigma", gt(0), any(), "length", "grain diameter (1: lengths are in grain diameters)",
+       GH_FIELD(granular.sigma)},
+      {"granular", "ell_max", ge(0), any(), "sigma",
+       "Knudsen limiter: mu, lambda, kappa are scaled by min(1, ell_max/ell); 0 = off",
+       GH_FIELD(granular.ell_max)},
+      // [drive]
+      {"drive", "Gamma", ge(0), any(), "-", "peak plate acceleration / g", GH_FIELD(drive.Gamma)},
+      {"drive", "fstar", gt(0), any(), "-", "dimensionless drive frequency f* = f sqrt(H/g)",
+       GH_FIELD(drive.fstar)},
+      {"drive", "H", gt(0), any(), "sigma",
+       "layer depth N sigma^3/(Lx Ly): the grains per area are H/sigma^3", GH_FIELD(drive.H)},
+      {"drive", "g", ge(0), any(), "sigma/t0^2",
+       "gravity; 0 switches gravity and the drive off (verification)", GH_FIELD(drive.g)},
+      // [walls]
+      {"walls", "slip", any(), any(), "-", "tangential velocity condition at the plate and the ceiling",
+       GH_FIELD(walls.slip)},
+      {"walls", "thermal", any(), any(), "-",
+       "adiabatic: dT/dz = 0 at the walls; inelastic: the inelastic-wall energy sink",
+       GH_FIELD(walls.thermal)},
+      {"walls", "e_wall", ge(0), le(1), "-", "wall restitution coefficient of the inelastic sink",
+       GH_FIELD(walls.e_wall)},
+      // [floors]
+      {"floors", "nu_floor", gt(0), lt(0.1), "-",
+       "positivity floor on the volume fraction (hits are counted, the added mass reported)",
+       GH_FIELD(floors.nu_floor)},
+      {"floors", "T_floor", gt(0), any(), "M g sigma",
+       "positivity floor on the temperature (hits are counted)", GH_FIELD(floors.T_floor)},
+      // [numerics]
+      {"numerics", "integrator", any(), any(), "-",
+       "euler: forward Euler (BD11's first order); rk2: SSP-RK2 (Heun)", GH_FIELD(numerics.integrator)},
+      {"numerics", "limiter", any(), any(), "-", "slope limiter of the MUSCL reconstruction",
+       GH_FIELD(numerics.limiter)},
+      {"numerics", "riemann", any(), any(), "-", "approximate Riemann flux of the inviscid part",
+       GH_FIELD(numerics.riemann)},
+      {"numerics", "transport", any(), any(), "-",
+       "viscous stress and heat flux on/off (off: inviscid Euler)", GH_FIELD(numerics.transport)},
+      {"numerics", "collisional_loss", any(), any(), "-", "the collisional energy sink gamma on/off",
+       GH_FIELD(numerics.collisional_loss)},
+      {"numerics", "cfl", gt(0), le(1), "-", "safety factor C on the acoustic time-step limit",
+       GH_FIELD(numerics.cfl)},
+      {"numerics", "cfl_diffusive", gt(0), le(1), "-",
+       "safety factor on the viscous, thermal and cooling limits", GH_FIELD(numerics.cfl_diffusive)},
+      {"numerics", "parabolic", any(), any(), "-",
+       "explicit: stress and heat flux in every stage, dt within their explicit limits; rkl2: RKL2 "
+       "super-time-stepping of them (Strang split) and the exact local collisional cooling, so only "
+       "sound sets dt",
+       GH_FIELD(numerics.parabolic)},
+      {"numerics", "sts_max_stages", ge(2), le(1000), "stages",
+       "rkl2: at most this many stages per half step; dt is shortened so that it suffices",
+       GH_FIELD(numerics.sts_max_stages)},
+      {"numerics", "dt_growth", ge(1), le(10), "-", "dt grows by at most this factor per step",
+       GH_FIELD(numerics.dt_growth)},
+      {"numerics", "dt_min", gt(0), any(), "t0", "the run aborts when dt falls below this",
+       GH_FIELD(numerics.dt_min)},
+      // dt_max > dt_min > 0 implies dt_max > 0.
+      {"numerics", "dt_max", gt_key("numerics.dt_min"), any(), "t0", "dt never exceeds this",
+       GH_FIELD(numerics.dt_max)},
+      // [init]
+      {"init", "profile", any(), any(), "-",
+       "hydrostatic: the elastic hydrostatic layer (brief 9.3); uniform: a uniform state at nu0 and T0",
+       GH_FIELD(init.profile)},
+      {"init", "T0", gt(0), any(), "M g sigma", "initial temperature", GH_FIELD(init.T0)},
+      {"init", "nu0", gt(0), lt_key("granular.nu_max"), "-", "volume fraction of the uniform profile",
+       GH_FIELD(init.nu0)},
+      {"init", "perturbation", ge(0), le(0.5), "-", "relative size of the seeded random perturbation of n",
+       GH_FIELD(init.perturbation)},
+      // The upper end of seed is TOML's: integers are signed 64-bit.
+      {"init", "seed", ge(0), any(), "-",
+       "random seed: the same seed gives the same perturbation on every backend", GH_FIELD(init.seed)},
+      // [run]
+      {"run", "cycles", ge(0), any(), "cycles", "plate cycles to run (when drive.g > 0 and drive.Gamma > 0)",
+       GH_FIELD(run.cycles)},
+      {"run", "t_end", ge(0), any(), "t0", "or a time to run to; used when > 0", GH_FIELD(run.t_end)},
+      {"run", "max_steps", ge(0), any(), "steps", "stop after this many steps; 0 = no limit",
+       GH_FIELD(run.max_steps)},
+      // [output]
+      {"output", "dir", any(), any(), "path", "output folder; never overwritten without --overwrite",
+       GH_FIELD(output.dir)},
+      {"output", "snapshot_phase", ge(0), le(1), "cycles",
+       "a snapshot every this fraction of a cycle; 0 = none", GH_FIELD(output.snapshot_phase)},
+      {"output", "snapshot_from", ge(0), any(), "cycles",
+       "phase snapshots only during cycles [snapshot_from, snapshot_to)", GH_FIELD(output.snapshot_from)},
+      // snapshot_to > snapshot_from >= 0 implies snapshot_to > 0.
+      {"output", "snapshot_to", gt_key("output.snapshot_from"), any(), "cycles", "end of the snapshot window",
+       GH_FIELD(output.snapshot_to)},
+      {"output", "snapshot_steps", ge(0), any(), "steps", "or a snapshot every N steps; 0 = off",
+       GH_FIELD(output.snapshot_steps)},
+      {"output", "history_steps", ge(0), any(), "steps", "a history line every N steps",
+       GH_FIELD(output.history_steps)},
+      {"output", "checkpoint_cycles", ge(0), any(), "cycles", "a checkpoint every this many cycles; 0 = off",
+       GH_FIELD(output.checkpoint_cycles)},
+      {"output", "wall_limit_s", ge(0), any(), "s (wall clock)",
+       "checkpoint and stop after this wall-clock time; 0 = no limit", GH_FIELD(output.wall_limit_s)},
+      {"output", "progress_s", gt(0), any(), "s (wall clock)", "a progress line every this many seconds",
+       GH_FIELD(output.progress_s)},
+  };
+  return t;
+}
+#undef GH_FIELD
+
+}  // namespace granhydro::config
