@@ -36,8 +36,7 @@ Value read_value(const KeyDef& d, std::string_view text, const std::string& show
     return v;  // Value::Kind::word
   }
   const ParsedValue parsed = parse_toml_value(text);
-  if (!parsed.error.empty())
-    fail(where, full_name(d) + " = " + shown + ": invalid TOML: " + parsed.error);
+  if (!parsed.error.empty()) fail(where, full_name(d) + " = " + shown + ": invalid TOML: " + parsed.error);
   return parsed.value;
 }
 

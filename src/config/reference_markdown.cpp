@@ -81,7 +81,8 @@ std::string config_reference_markdown() {
       "column, the key and what is allowed, e.g.\n\n"
       "    run.toml:12:6: grid.nx = -3 is out of range: must be an integer in [1, 100000]\n"
       "    run.toml:4:1: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ...)\n"
-      "    run.toml:3:9: grid.nx = 064: invalid TOML: leading zeroes are prohibited (while parsing a decimal integer)\n\n";
+      "    run.toml:3:9: grid.nx = 064: invalid TOML: leading zeroes are prohibited (while parsing a decimal "
+      "integer)\n\n";
   md +=
       "## Overrides\n\n"
       "`--set section.key=value` (repeatable) changes one key after the file is read. Overrides are\n"

@@ -93,7 +93,8 @@ std::string toml_reason(std::string_view description) {
 }
 
 bool is_bare_word(std::string_view text) {
-  if (text.empty() || !((text[0] >= 'a' && text[0] <= 'z') || (text[0] >= 'A' && text[0] <= 'Z') || text[0] == '_'))
+  if (text.empty() ||
+      !((text[0] >= 'a' && text[0] <= 'z') || (text[0] >= 'A' && text[0] <= 'Z') || text[0] == '_'))
     return false;
   for (const char ch : text)
     if (!is_bare_key_char(ch)) return false;

@@ -43,8 +43,8 @@ std::string shown(const KeyDef& d, const SimConfig& c, const SetMap* set) {
 void check_own(const KeyDef& d, const SimConfig& c, const std::string& head, const std::string& where) {
   std::visit(Overloaded{[&](std::uint64_t* p) {
                           if (*p > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
-                            fail(where, head + " is out of range: " + must_be(d) +
-                                            " (and a 64-bit signed integer)");
+                            fail(where,
+                                 head + " is out of range: " + must_be(d) + " (and a 64-bit signed integer)");
                         },
                         [&](std::string* p) {
                           if (p->empty()) fail(where, head + ": " + must_be(d));
@@ -88,7 +88,8 @@ void check_has_an_end(const SimConfig& c, const SetMap* set) {
   const bool has_end_time = c.run.t_end > 0;
   std::string where;
   int latest = 0;
-  for (const char* name : {"run.cycles", "run.t_end", "run.max_steps", "drive.g", "drive.fstar", "drive.Gamma"}) {
+  for (const char* name :
+       {"run.cycles", "run.t_end", "run.max_steps", "drive.g", "drive.fstar", "drive.Gamma"}) {
     const SetAt* s = setting_of(*find_key(name), set);
     if (s && s->order > latest) {
       latest = s->order;

@@ -1,6 +1,6 @@
-// Tests of config/: round trips, overrides, the accepted TOML syntax, the exact wording of
-// errors, validate() on configs built in code, and that docs/config.md is current.
-// The bad-config corpus (tests/config/bad/) is run by test_bad_configs.cpp.
+// Tests of config/: round trips, overrides, the accepted TOML syntax, validate() on configs built
+// in code, and that docs/config.md is current. The exact wording of errors is
+// test_config_messages.cpp's, the bad-config corpus (tests/config/bad/) test_bad_configs.cpp's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +16,10 @@
 
 #include "config_test_paths.hpp"
 #include "granhydro/config/config_file.hpp"
+#include "parse_helpers.hpp"
 
 namespace {
 
-using granhydro::ConfigError;
 using granhydro::SimConfig;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -146,24 +146,9 @@ SimConfig every_member_changed() {
   return c;
 }
 
-// The message of the ConfigError that f throws; fails the test if it throws nothing.
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ConfigError was thrown";
-  return "";
-}
-
-std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return error_of([&] { granhydro::parse_config_text(text, "x.toml", overrides); });
-}
-
-SimConfig parse(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return granhydro::parse_config_text(text, "x.toml", overrides);
-}
+using granhydro_test::error_of;
+using granhydro_test::parse;
+using granhydro_test::parse_error;
 
 // ---- round trips -------------------------------------------------------------------------
 
@@ -273,25 +258,6 @@ TEST(ConfigParse, FloatSpellings) {
   EXPECT_TRUE(std::signbit(c.drive.g));  // -0.0 is >= 0, and kept as written
 }
 
-TEST(ConfigParse, FloatSpellingsTomlForbids) {
-  // "5." is not TOML (digits must follow the point); nor are ".5", leading zeros or "1e".
-  EXPECT_EQ(parse_error("[drive]\nH = 5.\n"),
-            "x.toml:2:7: drive.H = 5.: invalid TOML: expected decimal digit, saw '\\n' (while parsing a "
-            "floating-point number)");
-  EXPECT_EQ(parse_error("[drive]\nH = .5\n"),
-            "x.toml:2:5: drive.H = .5: invalid TOML: expected decimal digit, saw '.' (while parsing a "
-            "floating-point number)");
-  EXPECT_EQ(parse_error("[grid]\nnx = 032\n"),
-            "x.toml:2:9: grid.nx = 032: invalid TOML: leading zeroes are prohibited (while parsing a decimal "
-            "integer)");
-  EXPECT_EQ(parse_error("[drive]\nH = 1e\n"),
-            "x.toml:2:7: drive.H = 1e: invalid TOML: expected decimal digit, saw '\\n' (while parsing a "
-            "floating-point number)");
-  EXPECT_EQ(parse_error("[drive]\nH = 1__0\n"),
-            "x.toml:2:7: drive.H = 1__0: invalid TOML: underscores may only follow digits (while parsing a "
-            "decimal integer)");
-}
-
 TEST(ConfigParse, CommentsWhitespaceLineEndings) {
   const std::string text =
       "\xEF\xBB\xBF# a UTF-8 byte order mark, then a comment\r\n"
@@ -309,8 +275,10 @@ TEST(ConfigParse, CommentsWhitespaceLineEndings) {
   // Columns count from after the byte order mark, in characters (code points), as toml++ does.
   EXPECT_EQ(parse_error("\xEF\xBB\xBF[grid]\r\nnx = 0\r\n"),
             "x.toml:2:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
-  EXPECT_EQ(parse_error("[output] # \xC3\xA9t\xC3\xA9\ndir = \"\xC3\xA9\" # caf\xC3\xA9\n[grid] # \xC3\xA9\nnx = 0\n"),
-            "x.toml:4:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
+  EXPECT_EQ(
+      parse_error(
+          "[output] # \xC3\xA9t\xC3\xA9\ndir = \"\xC3\xA9\" # caf\xC3\xA9\n[grid] # \xC3\xA9\nnx = 0\n"),
+      "x.toml:4:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
   EXPECT_EQ(parse_error("[grid]\n\xC3\xA9 = 1\n").substr(0, 11), "x.toml:2:1:");
   EXPECT_EQ(parse_error("[output]\n'\xC3\xA9\xC3\xA9' = 'x'\ndir = 5\n"),
             "x.toml:2:1: unknown key 'output.\xC3\xA9\xC3\xA9' (keys of [output]: dir, snapshot_phase, "
@@ -321,144 +289,6 @@ TEST(ConfigParse, CommentsWhitespaceLineEndings) {
 TEST(ConfigParse, StringEscapes) {
   EXPECT_EQ(parse("[output]\ndir = \"a\\\"b\\\\c\\td\\u00E9\\U0001F600\"").output.dir,
             "a\"b\\c\td\xC3\xA9\xF0\x9F\x98\x80");
-}
-
-// ---- messages ----------------------------------------------------------------------------
-
-TEST(ConfigMessages, OutOfRangeNamesFileLineKeyAndRange) {
-  EXPECT_EQ(parse_error("[grid]\n\nnx = -3\n"),
-            "x.toml:3:6: grid.nx = -3 is out of range: must be an integer in [1, 100000]");
-  EXPECT_EQ(parse_error("[granular]\ne = 0\n"),
-            "x.toml:2:5: granular.e = 0 is out of range: must be a number in (0, 1]");
-  EXPECT_EQ(parse_error("[drive]\nGamma = -0.5 # negative\n"),
-            "x.toml:2:9: drive.Gamma = -0.5 is out of range: must be a number >= 0");
-  EXPECT_EQ(parse_error("[grid]\nLx = inf\n"),
-            "x.toml:2:6: grid.Lx = inf is out of range: must be a finite number > 0");
-  EXPECT_EQ(parse_error("[grid]\nLx = nan\n"),
-            "x.toml:2:6: grid.Lx = nan is out of range: must be a finite number > 0");
-  EXPECT_EQ(parse_error("[grid]\nnx = 1_000_000\n"),
-            "x.toml:2:6: grid.nx = 1_000_000 is out of range: must be an integer in [1, 100000]");
-}
-
-TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
-  EXPECT_EQ(
-      parse_error("[grid]\nnxx = 3\n"),
-      "x.toml:2:1: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(
-      parse_error("[grid]\ne = 0.5\n"),
-      "x.toml:2:1: unknown key 'grid.e' ('e' is a key of [granular]; keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
-            "x.toml:1:2: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
-            "floors, numerics, init, run, output)");
-  EXPECT_EQ(
-      parse_error("[plotting]\n"),
-      "x.toml:1:2: unknown section [plotting] (sections: grid, granular, drive, walls, floors, numerics, init, "
-      "run, output)");
-}
-
-TEST(ConfigMessages, WrongTypes) {
-  EXPECT_EQ(parse_error("[grid]\nnx = 32.0\n"),
-            "x.toml:2:6: grid.nx = 32.0: must be an integer in [1, 100000] (got a float)");
-  EXPECT_EQ(parse_error("[grid]\nLx = \"168\"\n"),
-            "x.toml:2:6: grid.Lx = \"168\": must be a number > 0 (got a string)");
-  EXPECT_EQ(parse_error("[drive]\nGamma = true\n"),
-            "x.toml:2:9: drive.Gamma = true: must be a number >= 0 (got a boolean)");
-  EXPECT_EQ(parse_error("[numerics]\ntransport = 1\n"),
-            "x.toml:2:13: numerics.transport = 1: must be true or false (got an integer)");
-  EXPECT_EQ(parse_error("[numerics]\ntransport = True\n"),
-            "x.toml:2:13: numerics.transport = True: must be true or false (got a bare word)");
-  EXPECT_EQ(
-      parse_error("[walls]\nslip = free_slip\n"),
-      "x.toml:2:8: walls.slip = free_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
-      "quotes: \"free_slip\")");
-  EXPECT_EQ(parse_error("[walls]\nslip = 1\n"),
-            "x.toml:2:8: walls.slip = 1: must be one of \"no_slip\", \"free_slip\" (got an integer)");
-}
-
-TEST(ConfigMessages, EnumsAndStrings) {
-  EXPECT_EQ(parse_error("[walls]\nslip = \"sticky\"\n"),
-            "x.toml:2:8: walls.slip = \"sticky\": must be one of \"no_slip\", \"free_slip\"");
-  EXPECT_EQ(parse_error("[numerics]\nintegrator = \"RK2\"\n"),
-            "x.toml:2:14: numerics.integrator = \"RK2\": must be one of \"euler\", \"rk2\"");
-  EXPECT_EQ(parse_error("[output]\ndir = \"\"\n"), "x.toml:2:7: output.dir = \"\": must be a non-empty string");
-  EXPECT_EQ(parse_error("[output]\ndir = ''\n"), "x.toml:2:7: output.dir = '': must be a non-empty string");
-  EXPECT_EQ(parse_error("[output]\ndir = \"out/run\n"),
-            "x.toml:2:15: output.dir = \"out/run: invalid TOML: unterminated string (no closing quote on its "
-            "line)");
-  EXPECT_EQ(parse_error("[output]\ndir = \"a\\qb\"\n"),
-            "x.toml:2:10: output.dir = \"a\\qb\": invalid TOML: unknown escape sequence '\\q' (while parsing a "
-            "string)");
-  // A multi-line value is quoted on one line.
-  EXPECT_EQ(parse_error("[walls]\nslip = \"\"\"\nsticky\"\"\"\n"),
-            "x.toml:2:8: walls.slip = \"\"\"\\nsticky\"\"\": must be one of \"no_slip\", \"free_slip\"");
-}
-
-TEST(ConfigMessages, StructureErrors) {
-  EXPECT_EQ(
-      parse_error("nx = 3\n[grid]\n"),
-      "x.toml:1:1: key 'nx' is outside any section (it belongs in [grid]); put it under a [section] header");
-  EXPECT_EQ(parse_error("[grid]\nnx = 3\nnx = 4\n"),
-            "x.toml:3:6: grid.nx = 4: invalid TOML: cannot redefine existing integer 'nx' (while parsing a "
-            "key-value pair)");
-  EXPECT_EQ(parse_error("[grid]\n[drive]\n[grid]\n"),
-            "x.toml:3:1: invalid TOML: cannot redefine existing table 'grid' (while parsing a table header); the "
-            "line reads '[grid]'");
-  EXPECT_EQ(parse_error("[grid]\nnx 32\n"),
-            "x.toml:2:4: invalid TOML: expected '=', saw '3' (while parsing a key-value pair); the line reads "
-            "'nx 32'");
-  EXPECT_EQ(parse_error("[grid]\nnx =\n"),
-            "x.toml:2:5: grid.nx: invalid TOML: expected value, saw '\\n' (while parsing a key-value pair)");
-  EXPECT_EQ(parse_error("[grid]\nnx = 3 4\n"),
-            "x.toml:2:8: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4' (while parsing a "
-            "key-value pair)");
-  EXPECT_EQ(parse_error("[grid]\nnx = [1, 2]\n"),
-            "x.toml:2:6: grid.nx = [1, 2]: must be an integer in [1, 100000] (got an array)");
-  EXPECT_EQ(parse_error("[grid.sub]\n"),
-            "x.toml:1:7: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
-            "ny, nz, Lx, Ly, Lz, periodic_z)");
-  EXPECT_EQ(parse_error("[[grid]]\n"), "x.toml:1:3: arrays of tables are not supported: [[grid]]");
-  EXPECT_EQ(parse_error("[grid\n"),
-            "x.toml:1:6: invalid TOML: expected ']', saw '\\n' (while parsing a table header); the line reads "
-            "'[grid'");
-  EXPECT_EQ(parse_error("[grid]\nsub.nx = 3\n"),
-            "x.toml:2:1: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
-            "ny, nz, Lx, Ly, Lz, periodic_z)");
-}
-
-TEST(ConfigMessages, BinaryTextIsNamedByteByByte) {
-  EXPECT_EQ(parse_error(std::string("[grid]\nnx = 1\0" "2\n", 16)),
-            "x.toml:2:7: NUL character (byte 0x00): a config file must be UTF-8 text (is this a binary file?); "
-            "the line reads 'nx = 1\\x002'");
-  EXPECT_EQ(parse_error("[grid] # \xC3\xA9\xE9\n"),
-            "x.toml:1:11: byte 0xE9 is not valid UTF-8: a config file must be UTF-8 text (is this a binary "
-            "file?); the line reads '[grid] # \\xC3\\xA9\\xE9'");
-  EXPECT_EQ(parse_error("[grid]\rnx = 1\n").substr(0, 49), "x.toml:1:7: control character (byte 0x0D): a conf");
-}
-
-TEST(ConfigMessages, ChecksAcrossKeysBlameTheLaterSetting) {
-  // nu_cap is set after nu_max: the nu_cap line made the pair inconsistent.
-  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\nnu_cap = 0.61\n"),
-            "x.toml:3:10: granular.nu_cap = 0.61 is out of range: must be a number in (0, granular.nu_max); "
-            "granular.nu_max = 0.6 (x.toml:2:10)");
-  // Only nu_max is set: blame its line, and say that nu_cap is the default.
-  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\n"),
-            "x.toml:2:10: granular.nu_cap = 0.645 (default) is out of range: must be a number in (0, "
-            "granular.nu_max); granular.nu_max = 0.6");
-  EXPECT_EQ(parse_error("[numerics]\ndt_max = 1e-3\ndt_min = 1e-2\n"),
-            "x.toml:3:10: numerics.dt_max = 1e-3 is out of range: must be a number > numerics.dt_min; "
-            "numerics.dt_min = 1e-2");
-  EXPECT_EQ(parse_error("[output]\nsnapshot_from = 5\nsnapshot_to = 5\n"),
-            "x.toml:3:15: output.snapshot_to = 5 is out of range: must be a number > output.snapshot_from; "
-            "output.snapshot_from = 5 (x.toml:2:17)");
-  EXPECT_EQ(parse_error("[init]\nnu0 = 0.65\n"),
-            "x.toml:2:7: init.nu0 = 0.65 is out of range: must be a number in (0, granular.nu_max); "
-            "granular.nu_max = 0.65 (default)");
-  // Reading order is the file's, also across sections that toml++ keeps sorted by name.
-  EXPECT_EQ(parse_error("[init]\nnu0 = 0.62\n[granular]\nnu_cap = 0.55\nnu_max = 0.6\n"),
-            "x.toml:5:10: init.nu0 = 0.62 is out of range: must be a number in (0, granular.nu_max); "
-            "granular.nu_max = 0.6");
 }
 
 // ---- overrides ---------------------------------------------------------------------------

@@ -22,7 +22,8 @@ std::vector<std::string> corpus_files() {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(granhydro_test::good_config_dir(), ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
 }
