@@ -22,6 +22,7 @@ add_library(granhydro_config STATIC
   validate.cpp
   source_text.cpp
   syntax_error.cpp
+  toml_guard.cpp
   toml_reader.cpp
   overrides.cpp
   toml_writer.cpp

@@ -1,6 +1,8 @@
 // The rows of the key table (key_table.hpp): the sections, the spelling of every enum value, and
 // one row per SimConfig member. Rows of a section stay together, in the order to_toml writes them
-// and docs/config.md lists them.
+// and docs/config.md lists them. A new SimConfig member needs its row here and an entry in the
+// hand-written member list of tests/config/test_config_file.cpp, whose round-trip tests fail
+// until both exist; then regenerate docs/config.md (target config_doc_update).
 #include "key_table.hpp"
 
 #include <type_traits>

@@ -84,12 +84,13 @@ std::string toml_reason(std::string_view description) {
   constexpr std::string_view lead = "Error while parsing ";
   const std::size_t colon = description.find(": ");
   if (description.substr(0, lead.size()) != lead || colon == std::string_view::npos || colon == lead.size())
-    return std::string(description);
+    return one_line(description, 200);
   // toml++'s scopes: "decimal integer", "floating-point", "string", "array", "table header", ...
   std::string what(description.substr(lead.size(), colon - lead.size()));
   if (what.size() >= 14 && what.compare(what.size() - 14, 14, "floating-point") == 0) what += " number";
   const char* article = std::string_view("aeioAEIO").find(what[0]) != std::string_view::npos ? "an " : "a ";
-  return std::string(description.substr(colon + 2)) + " (while parsing " + article + what + ")";
+  // toml++ may quote the character it saw raw, a newline included; messages stay one line.
+  return one_line(description.substr(colon + 2), 200) + " (while parsing " + article + what + ")";
 }
 
 bool is_bare_word(std::string_view text) {

@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <vector>
 
+// toml++ 3.3 asserts on some malformed input (e.g. "[&", marzer/tomlplusplus#294) where builds
+// without NDEBUG would abort; past the assertion it reports a clean parse_error, as release builds
+// do. So its assertions are off in every build.
+#define TOML_ASSERT(expr) static_assert(true)
 #include <toml++/toml.h>
 
 #include "assign.hpp"
@@ -11,6 +15,7 @@
 #include "source_text.hpp"
 #include "suggest.hpp"
 #include "syntax_error.hpp"
+#include "toml_guard.hpp"
 #include "value_text.hpp"
 
 namespace granhydro::config {
@@ -141,6 +146,7 @@ std::string raw_text(const SourceText& src, const toml::node& n, const Value& v)
 void read_toml(const std::string& text, const std::string& name, SimConfig& c, Settings& settings) {
   const SourceText src(text);
   check_utf8_text(src, name);
+  check_non_ascii_placement(text, src, name);
   toml::table root;
   try {
     root = toml::parse(std::string_view(text), std::string_view(name));

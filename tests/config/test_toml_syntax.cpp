@@ -51,6 +51,25 @@ TEST(TomlSyntax, AnUnquotedWordGetsItsKeysMessage) {
             "x.toml:2:20: numerics.collisional_loss = False: must be true or false (got a bare word)");
 }
 
+// Outside strings and comments a non-ASCII character is never TOML, and toml++ 3.3 reads one there
+// through undefined behaviour: the reader refuses it first (src/config/toml_guard.hpp).
+TEST(TomlSyntax, NonAsciiOnlyInStringsAndComments) {
+  EXPECT_EQ(parse_error("[grid]\nnx = \xC3\xA9\n"),
+            "x.toml:2:6: non-ASCII character '\xC3\xA9' outside a string or comment (TOML allows such "
+            "characters only in strings and comments); the line reads 'nx = \xC3\xA9'");
+  EXPECT_TRUE(contains(parse_error("[output] # \xC3\xA9\ndir = \"\xC3\xA9\"\n  \xC3\xBC = 1\n"),
+                       "x.toml:3:3: non-ASCII character '\xC3\xBC' outside a string"));
+  // A quote inside a bare value opens no string: toml++ reads on to the next space.
+  EXPECT_TRUE(contains(parse_error("[grid]\nLx = 64'''\xC3\xA9\n"), "x.toml:2:11: non-ASCII character"));
+  EXPECT_EQ(parse("# caf\xC3\xA9\n[output] # \xC3\xA9\ndir = \"\xC3\xA9/\xC3\xBC\" # \xC3\xBC\n").output.dir,
+            "\xC3\xA9/\xC3\xBC");
+  EXPECT_EQ(parse("[output]\ndir = '''\\\xC3\xA9'''\n").output.dir, "\\\xC3\xA9");
+  EXPECT_EQ(parse("[output]\ndir = \"\"\"a\\\n  x\xC3\xA9\"\"\"\n").output.dir, "ax\xC3\xA9");
+  EXPECT_EQ(parse("[output]\ndir = \"\"\"a\"\"\"\"\" # \xC3\xA9\n").output.dir, "a\"\"");
+  EXPECT_TRUE(contains(parse_error("[output]\ndir = \"\"\"a\\\n  \xC3\xA9\"\"\"\n"),
+                       "x.toml:3:3: non-ASCII character '\xC3\xA9' right after a backslash in a multi-line"));
+}
+
 // ---- unknown names -----------------------------------------------------------------------
 
 TEST(TomlSyntax, UnknownNamesSuggestTheClosest) {

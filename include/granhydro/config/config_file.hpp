@@ -1,7 +1,8 @@
 #pragma once
 // TOML run configs: parse, validate, override (`--set section.key=value`), and print back.
 // One table of key definitions (section, key, type, default, allowed range, units, meaning) serves
-// the parser, the validation messages, `granhydro check`, and docs/config.md.
+// the parser, the validation messages, `granhydro check`, and docs/config.md. Host code only
+// (library granhydro_config, no Kokkos); the TOML syntax is toml++'s, which stays out of sight.
 #include <string>
 #include <vector>
 
@@ -10,15 +11,18 @@
 
 namespace granhydro {
 
-// Read a TOML file, then apply overrides of the form "section.key=value" in order.
-// Unknown sections/keys, wrong types and out-of-range values throw ConfigError.
+// Read a TOML file, then apply overrides of the form "section.key=value" in order, then validate.
+// Text that is not TOML, unknown sections/keys, wrong types and out-of-range values throw
+// ConfigError, placed at "file:line:column" (or at the --set).
 SimConfig parse_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Same, from TOML text (name is used in messages).
 SimConfig parse_config_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides = {});
 
-// Checks across keys (e.g. nu_cap < nu_max, snapshot_from < snapshot_to); throws ConfigError.
+// Every key's own range, the checks across keys (e.g. nu_cap < nu_max, snapshot_from <
+// snapshot_to), and that the run has an end (cycles of a driven plate, t_end or max_steps);
+// throws ConfigError. parse_config_* run it; call it for a config built in code.
 void validate(const SimConfig& c);
 
 // The fully resolved configuration as TOML text that parse_config_text reads back to the same
