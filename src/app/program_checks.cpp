@@ -3,8 +3,6 @@
 
 #include <cstdio>
 
-#include "granhydro/boundary/plate.hpp"
-#include "granhydro/config/config_error.hpp"
 #include "granhydro/driver/memory.hpp"
 
 namespace granhydro {
@@ -14,15 +12,8 @@ int report_error(int code, const std::string& msg) {
   return code;
 }
 
-// Checks a run's end condition and that its grid fits in memory, before anything is written.
-void check_runnable(const SimConfig& c, bool restart) {
-  const Plate p = Plate::from(c.drive);
-  if (c.run.t_end <= 0 && !(p.driven() && c.run.cycles > 0) && c.run.max_steps <= 0)
-    throw ConfigError("nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end > 0 "
-                      "or run.max_steps > 0");
-  if (c.run.t_end <= 0 && !p.driven() && c.run.max_steps > 0)
-    throw ConfigError("run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
-  check_memory(c, restart);
-}
+// That the grid fits in memory (the config's own checks, a run's end included, are config/'s:
+// parse_config_* refused anything else already).
+void check_runnable(const SimConfig& c, bool restart) { check_memory(c, restart); }
 
 }  // namespace granhydro

@@ -1,6 +1,6 @@
-// Tests of io/config_file: round trips, overrides, the accepted TOML syntax, the exact wording of
-// errors, validate() on configs built in code, and that docs/config.md is current.
-// The bad-config corpus (tests/config/bad/) is run by test_bad_configs.cpp.
+// Tests of config/: round trips, overrides, the accepted TOML syntax, validate() on configs built
+// in code, and that docs/config.md is current. The exact wording of errors is
+// test_config_messages.cpp's, the bad-config corpus (tests/config/bad/) test_bad_configs.cpp's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +16,10 @@
 
 #include "config_test_paths.hpp"
 #include "granhydro/config/config_file.hpp"
+#include "parse_helpers.hpp"
 
 namespace {
 
-using granhydro::ConfigError;
 using granhydro::SimConfig;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -176,24 +176,9 @@ SimConfig every_member_changed() {
   return c;
 }
 
-// The message of the ConfigError that f throws; fails the test if it throws nothing.
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ConfigError was thrown";
-  return "";
-}
-
-std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return error_of([&] { granhydro::parse_config_text(text, "x.toml", overrides); });
-}
-
-SimConfig parse(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return granhydro::parse_config_text(text, "x.toml", overrides);
-}
+using granhydro_test::error_of;
+using granhydro_test::parse;
+using granhydro_test::parse_error;
 
 // ---- round trips -------------------------------------------------------------------------
 
@@ -295,21 +280,12 @@ TEST(ConfigParse, BooleansAndIntegers) {
 TEST(ConfigParse, FloatSpellings) {
   const SimConfig c = parse(
       "[numerics]\ndt_min = 1e-6\ndt_max = 2.5E+1\ncfl = 0.5\ncfl_diffusive = 1_0e-1\n"
-      "[drive]\ng = -0.0\n");
+      "[drive]\ng = -0.0\n[run]\nt_end = 1.0\n");
   EXPECT_EQ(c.numerics.dt_min, 1e-6);
   EXPECT_EQ(c.numerics.dt_max, 25.0);
   EXPECT_EQ(c.numerics.cfl, 0.5);
   EXPECT_EQ(c.numerics.cfl_diffusive, 1.0);
   EXPECT_TRUE(std::signbit(c.drive.g));  // -0.0 is >= 0, and kept as written
-}
-
-TEST(ConfigParse, FloatSpellingsTomlForbids) {
-  // "5." is not TOML (digits must follow the point); nor are ".5", leading zeros or "1e".
-  EXPECT_EQ(parse_error("[drive]\nH = 5.\n"), "x.toml:2: drive.H = 5.: not a valid TOML number");
-  EXPECT_EQ(parse_error("[drive]\nH = .5\n"), "x.toml:2: drive.H = .5: not a valid TOML number");
-  EXPECT_EQ(parse_error("[grid]\nnx = 032\n"), "x.toml:2: grid.nx = 032: not a valid TOML number");
-  EXPECT_EQ(parse_error("[drive]\nH = 1e\n"), "x.toml:2: drive.H = 1e: not a valid TOML number");
-  EXPECT_EQ(parse_error("[drive]\nH = 1__0\n"), "x.toml:2: drive.H = 1__0: not a valid TOML number");
 }
 
 TEST(ConfigParse, CommentsWhitespaceLineEndings) {
@@ -326,121 +302,23 @@ TEST(ConfigParse, CommentsWhitespaceLineEndings) {
   EXPECT_EQ(c.grid.nx, 32);
   EXPECT_EQ(c.grid.Lx, 64.0);
   EXPECT_EQ(c.output.dir, "out/#not a comment");
+  // Columns count from after the byte order mark, in characters (code points), as toml++ does.
+  EXPECT_EQ(parse_error("\xEF\xBB\xBF[grid]\r\nnx = 0\r\n"),
+            "x.toml:2:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
+  EXPECT_EQ(
+      parse_error(
+          "[output] # \xC3\xA9t\xC3\xA9\ndir = \"\xC3\xA9\" # caf\xC3\xA9\n[grid] # \xC3\xA9\nnx = 0\n"),
+      "x.toml:4:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
+  EXPECT_EQ(parse_error("[grid]\n\xC3\xA9 = 1\n").substr(0, 11), "x.toml:2:1:");
+  EXPECT_EQ(parse_error("[output]\n'\xC3\xA9\xC3\xA9' = 'x'\ndir = 5\n"),
+            "x.toml:2:1: unknown key 'output.\xC3\xA9\xC3\xA9' (keys of [output]: dir, snapshot_phase, "
+            "snapshot_from, snapshot_to, snapshot_steps, history_steps, checkpoint_cycles, wall_limit_s, "
+            "progress_s)");
 }
 
 TEST(ConfigParse, StringEscapes) {
   EXPECT_EQ(parse("[output]\ndir = \"a\\\"b\\\\c\\td\\u00E9\\U0001F600\"").output.dir,
             "a\"b\\c\td\xC3\xA9\xF0\x9F\x98\x80");
-}
-
-// ---- messages ----------------------------------------------------------------------------
-
-TEST(ConfigMessages, OutOfRangeNamesFileLineKeyAndRange) {
-  EXPECT_EQ(parse_error("[grid]\n\nnx = -3\n"),
-            "x.toml:3: grid.nx = -3 is out of range: must be an integer in [1, 100000]");
-  EXPECT_EQ(parse_error("[granular]\ne = 0\n"),
-            "x.toml:2: granular.e = 0 is out of range: must be a number in (0, 1]");
-  EXPECT_EQ(parse_error("[drive]\nGamma = -0.5 # negative\n"),
-            "x.toml:2: drive.Gamma = -0.5 is out of range: must be a number >= 0");
-  EXPECT_EQ(parse_error("[grid]\nLx = inf\n"),
-            "x.toml:2: grid.Lx = inf is out of range: must be a finite number > 0");
-  EXPECT_EQ(parse_error("[grid]\nLx = nan\n"),
-            "x.toml:2: grid.Lx = nan is out of range: must be a finite number > 0");
-}
-
-TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
-  EXPECT_EQ(
-      parse_error("[grid]\nnxx = 3\n"),
-      "x.toml:2: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(
-      parse_error("[grid]\ne = 0.5\n"),
-      "x.toml:2: unknown key 'grid.e' ('e' is a key of [granular]; keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
-            "x.toml:1: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
-            "floors, "
-            "numerics, init, problem, run, output)");
-  EXPECT_EQ(
-      parse_error("[plotting]\n"),
-      "x.toml:1: unknown section [plotting] (sections: grid, granular, drive, walls, floors, numerics, init, "
-      "problem, run, output)");
-}
-
-TEST(ConfigMessages, WrongTypes) {
-  EXPECT_EQ(parse_error("[grid]\nnx = 32.0\n"),
-            "x.toml:2: grid.nx = 32.0: must be an integer in [1, 100000] (got a float)");
-  EXPECT_EQ(parse_error("[grid]\nLx = \"168\"\n"),
-            "x.toml:2: grid.Lx = \"168\": must be a number > 0 (got a string)");
-  EXPECT_EQ(parse_error("[drive]\nGamma = true\n"),
-            "x.toml:2: drive.Gamma = true: must be a number >= 0 (got a boolean)");
-  EXPECT_EQ(parse_error("[numerics]\ntransport = 1\n"),
-            "x.toml:2: numerics.transport = 1: must be true or false (got an integer)");
-  EXPECT_EQ(parse_error("[numerics]\ntransport = True\n"),
-            "x.toml:2: numerics.transport = True: must be true or false (got a bare word)");
-  EXPECT_EQ(
-      parse_error("[walls]\nslip = free_slip\n"),
-      "x.toml:2: walls.slip = free_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
-      "double quotes: \"free_slip\")");
-  EXPECT_EQ(parse_error("[walls]\nslip = 1\n"),
-            "x.toml:2: walls.slip = 1: must be one of \"no_slip\", \"free_slip\" (got an integer)");
-}
-
-TEST(ConfigMessages, EnumsAndStrings) {
-  EXPECT_EQ(parse_error("[walls]\nslip = \"sticky\"\n"),
-            "x.toml:2: walls.slip = \"sticky\": must be one of \"no_slip\", \"free_slip\"");
-  EXPECT_EQ(parse_error("[numerics]\nintegrator = \"RK2\"\n"),
-            "x.toml:2: numerics.integrator = \"RK2\": must be one of \"euler\", \"rk2\"");
-  EXPECT_EQ(parse_error("[output]\ndir = \"\"\n"), "x.toml:2: output.dir = \"\": must be a non-empty string");
-  EXPECT_EQ(parse_error("[output]\ndir = \"out/run\n"),
-            "x.toml:2: output.dir = \"out/run: unterminated string (no closing \")");
-  EXPECT_EQ(parse_error("[output]\ndir = 'out'\n"),
-            "x.toml:2: output.dir = 'out': literal strings ('...') are not supported; use double quotes");
-  EXPECT_EQ(parse_error("[output]\ndir = \"a\\qb\"\n"),
-            "x.toml:2: output.dir = \"a\\qb\": invalid escape \\q in string");
-}
-
-TEST(ConfigMessages, StructureErrors) {
-  EXPECT_EQ(
-      parse_error("nx = 3\n[grid]\n"),
-      "x.toml:1: key 'nx' is outside any section (it belongs in [grid]); put it under a [section] header");
-  EXPECT_EQ(parse_error("[grid]\nnx = 3\nnx = 4\n"), "x.toml:3: grid.nx is set twice (first at x.toml:2)");
-  EXPECT_EQ(parse_error("[grid]\n[drive]\n[grid]\n"),
-            "x.toml:3: section [grid] appears twice (first at line 1)");
-  EXPECT_EQ(parse_error("[grid]\nnx 32\n"),
-            "x.toml:2: cannot parse line in [grid]: expected 'key = value', got 'nx 32'");
-  EXPECT_EQ(parse_error("[grid]\nnx =\n"), "x.toml:2: grid.nx: missing value after '='");
-  EXPECT_EQ(parse_error("[grid]\nnx = 3 4\n"), "x.toml:2: grid.nx = 3: unexpected text after the value: '4'");
-  EXPECT_EQ(parse_error("[grid]\nnx = [1, 2]\n"), "x.toml:2: grid.nx = [1, 2]: arrays are not supported");
-  EXPECT_EQ(parse_error("[grid.sub]\n"),
-            "x.toml:1: nested tables are not supported: [grid.sub] (sections: grid, granular, drive, walls, "
-            "floors, "
-            "numerics, init, problem, run, output)");
-  EXPECT_EQ(parse_error("[[grid]]\n"), "x.toml:1: arrays of tables are not supported: [[grid]]");
-  EXPECT_EQ(parse_error("[grid\n"), "x.toml:1: unterminated section header '[grid'");
-  EXPECT_EQ(parse_error("[grid]\nsub.nx = 3\n"),
-            "x.toml:2: dotted keys are not supported in [grid]: 'sub.nx'");
-}
-
-TEST(ConfigMessages, ChecksAcrossKeysBlameTheLaterSetting) {
-  // nu_cap is set after nu_max: the nu_cap line made the pair inconsistent.
-  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\nnu_cap = 0.61\n"),
-            "x.toml:3: granular.nu_cap = 0.61 is out of range: must be a number in (0, granular.nu_max); "
-            "granular.nu_max = 0.6 (x.toml:2)");
-  // Only nu_max is set: blame its line, and say that nu_cap is the default.
-  EXPECT_EQ(parse_error("[granular]\nnu_max = 0.6\n"),
-            "x.toml:2: granular.nu_cap = 0.645 (default) is out of range: must be a number in (0, "
-            "granular.nu_max); "
-            "granular.nu_max = 0.6");
-  EXPECT_EQ(parse_error("[numerics]\ndt_max = 1e-3\ndt_min = 1e-2\n"),
-            "x.toml:3: numerics.dt_max = 1e-3 is out of range: must be a number > numerics.dt_min; "
-            "numerics.dt_min = 1e-2");
-  EXPECT_EQ(parse_error("[output]\nsnapshot_from = 5\nsnapshot_to = 5\n"),
-            "x.toml:3: output.snapshot_to = 5 is out of range: must be a number > output.snapshot_from; "
-            "output.snapshot_from = 5 (x.toml:2)");
-  EXPECT_EQ(parse_error("[init]\nnu0 = 0.65\n"),
-            "x.toml:2: init.nu0 = 0.65 is out of range: must be a number in (0, granular.nu_max); "
-            "granular.nu_max = 0.65 (default)");
 }
 
 // ---- overrides ---------------------------------------------------------------------------
@@ -489,7 +367,8 @@ TEST(ConfigOverrides, BadOverridesNameTheOverride) {
       {"grid.nx=3.5", "--set grid.nx=3.5: grid.nx = 3.5: must be an integer in [1, 100000] (got a float)"},
       {"grid.nx=0", "--set grid.nx=0: grid.nx = 0 is out of range: must be an integer in [1, 100000]"},
       {"grid.nx=", "--set grid.nx=: grid.nx: missing value after '='"},
-      {"grid.nx=3 4", "--set grid.nx=3 4: grid.nx = 3: unexpected text after the value: '4'"},
+      {"grid.nx=3 4",
+       "--set grid.nx=3 4: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4'"},
       {"grid.Lx=\"3\"", "--set grid.Lx=\"3\": grid.Lx = \"3\": must be a number > 0 (got a string)"},
       {"walls.slip=sticky",
        "--set walls.slip=sticky: walls.slip = sticky: must be one of \"no_slip\", \"free_slip\""},
@@ -509,7 +388,7 @@ TEST(ConfigOverrides, ChecksAcrossKeysBlameTheOverride) {
             "granular.nu_max); granular.nu_max = 0.45");
   EXPECT_EQ(parse_error("[granular]\nnu_max = 0.45\n", {"granular.nu_cap=0.5"}),
             "--set granular.nu_cap=0.5: granular.nu_cap = 0.5 is out of range: must be a number in (0, "
-            "granular.nu_max); granular.nu_max = 0.45 (x.toml:2)");
+            "granular.nu_max); granular.nu_max = 0.45 (x.toml:2:10)");
 }
 
 // ---- files -------------------------------------------------------------------------------
@@ -543,29 +422,13 @@ TEST(ConfigFile, ReadsTheFileThenTheOverrides) {
     out << "[grid]\n# comment\nnz = 0\n";
   }
   EXPECT_EQ(error_of([&] { granhydro::parse_config_file(path); }),
-            path + ":3: grid.nz = 0 is out of range: must be an integer in [1, 100000]");
+            path + ":3:6: grid.nz = 0 is out of range: must be an integer in [1, 100000]");
   std::remove(path.c_str());
 }
 
 // ---- validate() on configs built in code -------------------------------------------------
 
 TEST(ConfigValidate, AcceptsTheDefaults) { EXPECT_NO_THROW(granhydro::validate(SimConfig{})); }
-
-// problem.position is checked against the box only for the Riemann problem: a shaken layer in a
-// small box keeps the (then outside) default.
-TEST(ConfigValidate, ChecksOnlyTheChosenProblemsKeys) {
-  SimConfig c;
-  c.grid.Lx = 10.0;
-  c.grid.nx = 2;
-  EXPECT_NO_THROW(granhydro::validate(c));
-  c.problem.name = granhydro::ProblemKind::uniform;
-  EXPECT_NO_THROW(granhydro::validate(c));
-  EXPECT_EQ(parse_error("[grid]\nLx = 10\n[problem]\nname = \"riemann\"\n"),
-            "x.toml:2: problem.position = 84.0 is out of range: must be a number in (0, grid.Lx) for "
-            "problem.direction = \"x\"; grid.Lx = 10.0");
-  EXPECT_EQ(parse_error("", {"problem.name=riemann", "problem.position=-1"}),
-            "--set problem.position=-1: problem.position = -1 is out of range: must be a number > 0");
-}
 
 TEST(ConfigValidate, RejectsBadMembers) {
   using namespace granhydro;
@@ -592,21 +455,6 @@ TEST(ConfigValidate, RejectsBadMembers) {
        "integer)"},
       {[](SimConfig& c) { c.output.history_steps = -1; },
        "output.history_steps = -1 is out of range: must be an integer >= 0"},
-      {[](SimConfig& c) {
-         c.problem.name = ProblemKind::riemann;
-         c.grid.Lx = 10.0;
-       },
-       "problem.position = 84.0 is out of range: must be a number in (0, grid.Lx) for problem.direction = \"x\"; "
-       "grid.Lx = 10.0"},
-      {[](SimConfig& c) {
-         c.problem.name = ProblemKind::sound_wave;
-         c.problem.direction = Axis::z;
-         c.grid.periodic_z = true;
-         c.problem.modes = 41;
-       },
-       "problem.modes = 41 is out of range: a wavelength needs at least 4 cells, so at most 40 for grid.nz = 160"},
-      {[](SimConfig& c) { c.problem.state.T = 0.0; },
-       "problem.T = 0.0 is out of range: must be a number > 0"},
   };
   for (const auto& [change, expected] : cases) {
     SimConfig c;

@@ -84,6 +84,7 @@ TEST(ShearWave, DecaysAtTheViscousRate) {
   c.problem.name = ProblemKind::shear_wave;
   c.problem.state = FlowState{0.2, 0.0, 0.0, 0.0, 1.0};
   c.problem.amplitude = 1e-3;
+  c.run.t_end = 1.0;  // a run must end to be valid; the test advances the Simulation itself
   validate(c);
   const Granular g = c.granular;
   const double n0 = g.number_density(0.2), k = 2 * kPi / 32.0;

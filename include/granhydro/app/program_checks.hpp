@@ -9,7 +9,7 @@ namespace granhydro {
 // Prints "granhydro: error: msg" on stderr and returns code (the program's exit code).
 int report_error(int code, const std::string& msg);
 
-// A run's end condition and that its grid fits in memory; throws ConfigError.
+// That the grid fits in memory; throws ConfigError.
 void check_runnable(const SimConfig& c, bool restart = false);
 
 }  // namespace granhydro
