@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "granhydro/diagnostics/mass_percentile.hpp"
+
 namespace granhydro {
 namespace {
 
@@ -35,53 +37,17 @@ KOKKOS_INLINE_FUNCTION double cell_quantity(const Array4& W, CellQuantity q, int
   }
 }
 
-// Total mass and the largest value of q, in one pass.
-struct MassAndMax {
+// One quantity of a cell, weighted by the cell's mass (n: the cells' volumes are equal).
+struct OneQuantity {
+  static constexpr int kQuantities = 1, kSums = 0;
   Array4 W;
-  Box box;
   CellQuantity q;
   double idx, idz;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m, double& hi) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    m += W(PN, k, j, i);
-    hi = dmax(hi, cell_quantity(W, q, k, j, i, idx, idz));
+  KOKKOS_INLINE_FUNCTION double mass(int k, int j, int i) const { return W(PN, k, j, i); }
+  KOKKOS_INLINE_FUNCTION void values(int k, int j, int i, double* v) const {
+    v[0] = cell_quantity(W, q, k, j, i, idx, idz);
   }
-};
-
-// Mass-weighted histogram of q: kBins bins over [lo, hi) and one more for q >= hi (the mass
-// above the range), an array reduction, so the whole selection runs on the device.
-constexpr int kBins = 64;
-struct MassHistogram {
-  using value_type = double[];
-  using size_type = unsigned;
-  size_type value_count = kBins + 1;
-  Array4 W;
-  Box box;
-  CellQuantity q;
-  double lo, hi, inv_width, idx, idz;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, value_type h) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    const double x = cell_quantity(W, q, k, j, i, idx, idz);
-    if (!(x >= lo)) return;
-    if (x >= hi) {
-      h[kBins] += W(PN, k, j, i);
-      return;
-    }
-    const double b = (x - lo) * inv_width;  // < kBins up to round-off at the top edge
-    h[b < double(kBins - 1) ? int(b) : kBins - 1] += W(PN, k, j, i);
-  }
-  KOKKOS_INLINE_FUNCTION void init(value_type h) const {
-    for (int b = 0; b <= kBins; ++b) h[b] = 0.0;
-  }
-#if KOKKOS_VERSION < 40000
-  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
-#else
-  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
-#endif
-    for (int b = 0; b <= kBins; ++b) dst[b] += src[b];
-  }
+  KOKKOS_INLINE_FUNCTION void sums(int, int, int, double*) const {}
 };
 
 // The z-momentum flux through the plate and ceiling faces: the force each wall exerts on the
@@ -127,36 +93,7 @@ Totals totals(const Fields& f) {
 double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction) {
   const Grid& gr = f.grid;
   const double idx = gr.active(0) ? 1.0 / gr.dx : 0.0, idz = gr.active(2) ? 1.0 / gr.dz : 0.0;
-  const Box box = gr.interior();
-  const auto policy = Policy(0, box.size());
-  double total = 0, hi = 0;
-  Kokkos::parallel_reduce("mass_and_max", policy, MassAndMax{f.W, box, q, idx, idz}, total,
-                          Kokkos::Max<double>(hi));
-  const double want = fraction * total;
-  // Histogram refinement: each level bins [lo, hi) into 64 and keeps the bin where the mass
-  // above reaches `want`; four levels narrow it to 64^-4 = 6e-8 of the maximum. Invariant:
-  // mass(q >= lo) >= want, and the answer lies in [lo, hi].
-  double lo = 0.0;
-  for (int level = 0; level < 4 && hi > lo; ++level) {
-    const double width = (hi - lo) / kBins;
-    double h[kBins + 1];
-    Kokkos::parallel_reduce("mass_histogram", policy,
-                            MassHistogram{kBins + 1, f.W, box, q, lo, hi, 1.0 / width, idx, idz}, h);
-    double cum = h[kBins];  // mass with q >= hi
-    if (cum >= want) return hi;  // e.g. the maximum itself holds the fraction
-    int bin = 0;
-    for (int b = kBins - 1; b >= 0; --b) {
-      if (cum + h[b] >= want) {
-        bin = b;
-        break;
-      }
-      cum += h[b];
-    }
-    const double new_lo = lo + bin * width;
-    hi = bin == kBins - 1 ? hi : lo + (bin + 1) * width;
-    lo = new_lo;
-  }
-  return lo;
+  return mass_fraction_maxima<ExecSpace>(OneQuantity{f.W, q, idx, idz}, gr.interior(), fraction).value[0];
 }
 
 }  // namespace granhydro

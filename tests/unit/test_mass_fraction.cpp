@@ -1,5 +1,6 @@
-// The 1%-of-mass maximum (BD11 §IV) by histogram refinement on the device equals the exact value
-// from sorting the cells on the host, to the refinement's resolution.
+// The 1%-of-mass maximum (BD11 §IV) of the solver's fields, found on the device, equals the exact
+// value from sorting the cells on the host (tests/unit/test_mass_percentile.cpp tries the search
+// itself on adversarial data, on every backend).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +12,7 @@
 
 using namespace granhydro;
 
-TEST(MassFraction, HistogramRefinementEqualsTheSortedExactValue) {
+TEST(MassFraction, EqualsTheSortedExactValue) {
   SimConfig c;
   c.grid = GridConfig{24, 1, 30, 24.0, 1.0, 30.0, true};
   c.drive.g = 0.0;
@@ -44,10 +45,8 @@ TEST(MassFraction, HistogramRefinementEqualsTheSortedExactValue) {
         break;
       }
     }
-    // four 64-bin levels resolve the value to 64^-4 = 6e-8 of the maximum, from below
-    const double got = sim.mass_fraction_max(CellQuantity::mach, fraction), top = ma[order[0]];
-    EXPECT_LE(got, exact) << fraction;
-    EXPECT_NEAR(got, exact, 1e-7 * top) << fraction;
+    // one cell's own value, the one the sort picks (the same arithmetic on host and device)
+    EXPECT_DOUBLE_EQ(sim.mass_fraction_max(CellQuantity::mach, fraction), exact) << fraction;
   }
 }
 

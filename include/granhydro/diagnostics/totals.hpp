@@ -24,10 +24,11 @@ WallForces wall_forces(const Fields& f);
 // Quantities of the 1%-of-mass statistic, evaluated per cell from W.
 enum class CellQuantity { mach, abs_dpdx, abs_dpdz, abs_ux };
 
-// The largest value q* such that the cells with q >= q* hold at least `fraction` of the total mass
-// (a mass-weighted upper percentile; BD11 takes fraction = 0.01). Histogram refinement (one pass for
-// the total and the maximum, then four 64-bin passes, to 6e-8 of the maximum) with parallel_reduce,
-// so no field leaves the device. W must be current and its ghosts filled (gradients use them).
+// The largest cell value q* such that the cells with q >= q* hold at least `fraction` of the total
+// mass (a mass-weighted upper percentile; BD11 takes fraction = 0.01), exact: histogram refinement
+// on the device, then the last <= 512 cells sorted on the host (diagnostics/mass_percentile.hpp), so
+// no field leaves the device. fraction <= 0 gives the largest value, >= 1 the smallest; no mass, 0.
+// W must be current and its ghosts filled (gradients use them).
 double mass_fraction_maximum(const Fields& f, CellQuantity q, double fraction = 0.01);
 
 }  // namespace granhydro

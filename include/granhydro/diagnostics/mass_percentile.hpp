@@ -1,0 +1,386 @@
+#pragma once
+// BD11 §IV's statistic, exactly and on the device: "the highest [value] corresponding to at least 1%
+// of the total mass of the layer", i.e. the largest cell value q* such that the cells with q >= q*
+// hold at least `fraction` of the total mass (a mass-weighted upper percentile).
+//
+// Histogram refinement, then an exact finish. A first reduction finds the total mass and each
+// quantity's range over the cells with mass (and any sums the caller wants from the same pass).
+// Each further reduction bins the cells of the current bracket [lo, hi] into 64 bins, with each
+// bin's mass, cell count, smallest and largest value; the bin where the mass from the top reaches
+// the fraction becomes the bracket, narrowed to the values its cells really hold. A bracket of one
+// value is the answer (ties: many cells sharing it); one of at most kGatherCells cells is gathered
+// into a small device array, copied to the host, sorted and walked from the top. No field leaves
+// the device, and the answer is one cell's own value, as a host sort of every cell would give
+// (the mass sums are in double; their order differs from a sort's only by round-off).
+//
+// Templated on the execution space so that a test runs the same code on every backend built.
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "granhydro/compat.hpp"
+#include "granhydro/mesh/grid.hpp"
+#include "granhydro/mesh/loops.hpp"
+
+namespace granhydro {
+
+namespace percentile {
+constexpr int kBins = 64;
+// A bracket of at most this many cells is finished on the host: 2 x 512 doubles per quantity to
+// copy, against another pass over every cell for a histogram. On BD11's quasi-2D grid (26880
+// cells) one histogram pass usually gets there; 64^2 x 512 = 2e6 cells need two.
+constexpr long kGatherCells = 512;
+// Every level leaves out at least the bracket's smallest or largest value, so refinement ends;
+// this only bounds the passes for pathological data (the finish then gathers the whole bracket).
+constexpr int kMaxLevels = 40;
+}  // namespace percentile
+
+// The answers, and the evaluator's own sums over every cell from the first pass.
+template <int NQ, int NS>
+struct MassPercentiles {
+  std::array<double, NQ> value{};  // the statistic of each quantity; 0 when no cell holds mass
+  std::array<double, NS> sums{};   // Eval::sums over every cell
+  double mass = 0;                 // total mass of the cells (the 100% of the fraction)
+  double cells = 0;                // cells holding mass
+  int passes = 0;                  // reductions over the cells: 1 + histograms + (1 if gathered)
+};
+
+// Eval, copied into the kernels (so: views and numbers, never a pointer to host data):
+//   static constexpr int kQuantities (>= 1), kSums (>= 0);
+//   KOKKOS_INLINE_FUNCTION double mass(int k, int j, int i) const;      >= 0; 0: not counted
+//   KOKKOS_INLINE_FUNCTION void values(int k, int j, int i, double* q) const;   kQuantities values
+//   KOKKOS_INLINE_FUNCTION void sums(int k, int j, int i, double* s) const;     adds to kSums sums
+// The values are assumed finite (the solver checks its state every step); a NaN is never binned.
+
+namespace percentile_detail {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The cells of a box walked as the backend likes (mesh/loops.hpp): rows of i on host backends,
+// one flat index per cell on devices. Pass::add(k, j, i, mass, q, v) accumulates into the array v.
+template <class Pass>
+struct CellWalk {
+  using value_type = double[];
+  using size_type = unsigned;
+  size_type value_count;
+  Pass pass;
+  Box box;
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, value_type v) const {
+    double q[Pass::NQ];
+    pass.eval.values(k, j, i, q);
+    pass.add(k, j, i, pass.eval.mass(k, j, i), q, v);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int r, value_type v) const {
+    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+    const int i0 = box.i0, i1 = box.i0 + box.ni;
+    for (int i = i0; i < i1; ++i) cell(k, j, i, v);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, value_type v) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    cell(k, j, i, v);
+  }
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { pass.init(v); }
+#if KOKKOS_VERSION < 40000
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+#else
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+#endif
+      pass.join(dst, src);
+}
+};  // namespace percentile_detail
+
+template <class Space, class Pass>
+void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned count, double* out) {
+  const CellWalk<Pass> walk{count, pass, box};
+  if constexpr (is_host_execution_space<Space>())
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), walk, out);
+  else
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, long>(0, box.size()), walk, out);
+}
+
+// The first pass: [mass, cells, lo[NQ], hi[NQ], sums[NS]].
+template <class Eval>
+struct RangePass {
+  static constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, kCount = 2 + 2 * NQ + NS;
+  Eval eval;
+  KOKKOS_INLINE_FUNCTION void add(int k, int j, int i, double m, const double* q, double* v) const {
+    eval.sums(k, j, i, v + 2 + 2 * NQ);
+    if (!(m > 0)) return;
+    v[0] += m;
+    v[1] += 1;
+    for (int n = 0; n < NQ; ++n) {
+      if (q[n] < v[2 + n]) v[2 + n] = q[n];
+      if (q[n] > v[2 + NQ + n]) v[2 + NQ + n] = q[n];
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void init(double* v) const {
+    for (int c = 0; c < kCount; ++c) v[c] = 0.0;
+    for (int n = 0; n < NQ; ++n) {
+      v[2 + n] = kInf;
+      v[2 + NQ + n] = -kInf;
+    }
+  }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join(Dst dst, Src src) const {
+    dst[0] += src[0];
+    dst[1] += src[1];
+    for (int n = 0; n < NQ; ++n) {
+      if (src[2 + n] < dst[2 + n]) dst[2 + n] = src[2 + n];
+      if (src[2 + NQ + n] > dst[2 + NQ + n]) dst[2 + NQ + n] = src[2 + NQ + n];
+    }
+    for (int s = 2 + 2 * NQ; s < kCount; ++s) dst[s] += src[s];
+  }
+};
+
+// A histogram pass: per active quantity n and bin b, at n * 4B: mass[B], cells[B], min[B], max[B].
+template <class Eval>
+struct HistogramPass {
+  static constexpr int NQ = Eval::kQuantities, B = percentile::kBins, kPer = 4 * B, kCount = NQ * kPer;
+  Eval eval;
+  double lo[NQ], span[NQ];  // the bracket [lo, lo + span] of each quantity
+  double inv_span[NQ];      // B / span, at most the largest double (a span of a few denormals)
+  bool active[NQ];
+  KOKKOS_INLINE_FUNCTION void add(int, int, int, double m, const double* q, double* v) const {
+    if (!(m > 0)) return;
+    for (int n = 0; n < NQ; ++n) {
+      const double x = q[n] - lo[n];
+      if (!active[n] || !(x >= 0.0 && x <= span[n])) continue;
+      // x B/span is monotone in q, 0 at lo and B (to round-off, so at least B - 1) at the top: the
+      // bins are contiguous ranges of values, and the bracket's two ends always fall in different
+      // bins (so each level shrinks).
+      const double b = x * inv_span[n];
+      const int bin = b < double(B - 1) ? int(b) : B - 1;
+      double* h = v + n * kPer;
+      h[bin] += m;
+      h[B + bin] += 1.0;
+      if (q[n] < h[2 * B + bin]) h[2 * B + bin] = q[n];
+      if (q[n] > h[3 * B + bin]) h[3 * B + bin] = q[n];
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void init(double* v) const {
+    for (int n = 0; n < NQ; ++n)
+      for (int b = 0; b < B; ++b) {
+        v[n * kPer + b] = 0.0;
+        v[n * kPer + B + b] = 0.0;
+        v[n * kPer + 2 * B + b] = kInf;
+        v[n * kPer + 3 * B + b] = -kInf;
+      }
+  }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join(Dst dst, Src src) const {
+    for (int n = 0; n < NQ; ++n)
+      for (int b = 0; b < B; ++b) {
+        const int o = n * kPer + b;
+        dst[o] += src[o];
+        dst[o + B] += src[o + B];
+        if (src[o + 2 * B] < dst[o + 2 * B]) dst[o + 2 * B] = src[o + 2 * B];
+        if (src[o + 3 * B] > dst[o + 3 * B]) dst[o + 3 * B] = src[o + 3 * B];
+      }
+  }
+};
+
+// The cells of the gathering quantities' brackets, into (value, mass) arrays, slot by an atomic
+// counter (the order is the backend's; the host sorts).
+template <class Space, class Eval>
+struct GatherPass {
+  static constexpr int NQ = Eval::kQuantities;
+  using Array = Kokkos::View<double**, Kokkos::LayoutRight, typename Space::memory_space>;
+  using Counter = Kokkos::View<int*, typename Space::memory_space>;
+  Eval eval;
+  double lo[NQ], hi[NQ];
+  bool active[NQ];
+  Array value, mass;
+  Counter count;
+  int capacity;
+  Box box;
+  KOKKOS_INLINE_FUNCTION void add(double m, const double* q) const {
+    if (!(m > 0)) return;
+    for (int n = 0; n < NQ; ++n) {
+      if (!active[n] || !(q[n] >= lo[n] && q[n] <= hi[n])) continue;
+      const int slot = Kokkos::atomic_fetch_add(&count(n), 1);
+      if (slot < capacity) {
+        value(n, slot) = q[n];
+        mass(n, slot) = m;
+      }
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i) const {
+    double q[NQ];
+    eval.values(k, j, i, q);
+    add(eval.mass(k, j, i), q);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
+    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long id) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    cell(k, j, i);
+  }
+};
+
+// Where a quantity's search stands: the bracket [lo, hi] of the cells still in question, the mass
+// of the cells above it and the bracket's cell count.
+struct Bracket {
+  enum Stage { refine, gather, done } stage = refine;
+  double lo = 0, hi = 0, above = 0, cells = 0;
+  double answer = 0;
+  void settle(long gather_cells) {
+    if (lo == hi) {  // one value left (ties included): it is the answer
+      stage = done;
+      answer = lo;
+    } else if (cells <= double(gather_cells)) {
+      stage = gather;
+    }
+  }
+};
+
+// One level: the bin of h (mass, cells, min, max per bin) where the mass from the top reaches want.
+inline void choose_bin(Bracket& br, const double* h, double want) {
+  constexpr int B = percentile::kBins;
+  double cum = br.above;
+  int chosen = -1, lowest = -1;
+  for (int b = B - 1; b >= 0; --b) {
+    if (h[B + b] == 0) continue;
+    lowest = b;
+    if (cum + h[b] >= want) {
+      chosen = b;
+      break;
+    }
+    cum += h[b];
+  }
+  if (lowest < 0) {  // no value binned (not finite): nothing to answer with
+    br.cells = 0;
+    br.lo = br.hi = 0.0;
+    return;
+  }
+  if (chosen < 0) {  // round-off kept the sum below want: the answer is the smallest value
+    chosen = lowest;
+    cum -= h[lowest];
+  }
+  br.above = cum;
+  br.cells = h[B + chosen];
+  br.lo = h[2 * B + chosen];
+  br.hi = h[3 * B + chosen];
+}
+
+// The exact finish: the bracket's cells from the top, until the mass reaches want.
+inline double walk_sorted(std::vector<std::pair<double, double>>& cells, double above, double want) {
+  // value descending, then mass descending: the order (and so every partial sum) is a function of
+  // the cells alone, whatever order the atomics gathered them in
+  std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second > b.second);
+  });
+  double cum = above;
+  for (const auto& c : cells) {
+    cum += c.second;
+    if (cum >= want) return c.first;
+  }
+  return cells.empty() ? 0.0 : cells.back().first;  // round-off: the smallest value
+}
+
+}  // namespace granhydro
+
+template <class Space, class Eval>
+MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval& eval, const Box& box,
+                                                                     double fraction) {
+  using namespace percentile_detail;
+  constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, B = percentile::kBins;
+  MassPercentiles<NQ, NS> out;
+
+  std::vector<double> r(RangePass<Eval>::kCount);
+  reduce_cells<Space>("percentile_range", box, RangePass<Eval>{eval}, RangePass<Eval>::kCount, r.data());
+  out.passes = 1;
+  out.mass = r[0];
+  out.cells = r[1];
+  for (int s = 0; s < NS; ++s) out.sums[s] = r[2 + 2 * NQ + s];
+  const double want = fraction * out.mass;
+
+  Bracket br[NQ];
+  for (int n = 0; n < NQ; ++n) {
+    Bracket& b = br[n];
+    b.lo = r[2 + n];
+    b.hi = r[2 + NQ + n];
+    b.cells = out.cells;
+    if (!(out.mass > 0)) {  // no cell holds mass: nothing to take a fraction of
+      b.stage = Bracket::done;
+      b.answer = 0.0;
+    } else if (!(fraction > 0)) {  // the top value holds "at least none" of the mass
+      b.stage = Bracket::done;
+      b.answer = b.hi;
+    } else if (fraction >= 1) {  // all the mass: the smallest value (round-off must not decide)
+      b.stage = Bracket::done;
+      b.answer = b.lo;
+    } else {
+      b.settle(percentile::kGatherCells);
+    }
+  }
+
+  auto any = [&](Bracket::Stage s) {
+    for (const Bracket& b : br)
+      if (b.stage == s) return true;
+    return false;
+  };
+  for (int level = 0; level < percentile::kMaxLevels && any(Bracket::refine); ++level) {
+    HistogramPass<Eval> pass{eval, {}, {}, {}, {}};
+    for (int n = 0; n < NQ; ++n) {
+      pass.active[n] = br[n].stage == Bracket::refine;
+      pass.lo[n] = br[n].lo;
+      pass.span[n] = br[n].hi - br[n].lo;
+      pass.inv_span[n] = std::min(double(B) / pass.span[n], std::numeric_limits<double>::max());
+    }
+    std::vector<double> h(HistogramPass<Eval>::kCount);
+    reduce_cells<Space>("percentile_histogram", box, pass, HistogramPass<Eval>::kCount, h.data());
+    ++out.passes;
+    for (int n = 0; n < NQ; ++n) {
+      if (!pass.active[n]) continue;
+      choose_bin(br[n], h.data() + n * 4 * B, want);
+      br[n].settle(percentile::kGatherCells);
+    }
+  }
+  for (Bracket& b : br)
+    if (b.stage == Bracket::refine) b.stage = Bracket::gather;  // the level cap: gather it whole
+
+  if (any(Bracket::gather)) {
+    using Pass = GatherPass<Space, Eval>;
+    double capacity = 0;
+    for (const Bracket& b : br)
+      if (b.stage == Bracket::gather) capacity = std::max(capacity, b.cells);
+    Pass g{eval,
+           {},
+           {},
+           {},
+           typename Pass::Array("percentile_values", NQ, long(capacity)),
+           typename Pass::Array("percentile_masses", NQ, long(capacity)),
+           typename Pass::Counter("percentile_count", NQ),
+           int(capacity),
+           box};
+    for (int n = 0; n < NQ; ++n) {
+      g.active[n] = br[n].stage == Bracket::gather;
+      g.lo[n] = br[n].lo;
+      g.hi[n] = br[n].hi;
+    }
+    if constexpr (is_host_execution_space<Space>())
+      Kokkos::parallel_for("percentile_gather", Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), g);
+    else
+      Kokkos::parallel_for("percentile_gather", Kokkos::RangePolicy<Space, long>(0, box.size()), g);
+    ++out.passes;
+    const auto values = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.value);
+    const auto masses = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.mass);
+    const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.count);
+    for (int n = 0; n < NQ; ++n) {
+      if (!g.active[n]) continue;
+      std::vector<std::pair<double, double>> cells(std::min(count(n), g.capacity));
+      for (size_t c = 0; c < cells.size(); ++c) cells[c] = {values(n, c), masses(n, c)};
+      br[n].answer = walk_sorted(cells, br[n].above, want);
+    }
+  }
+  for (int n = 0; n < NQ; ++n) out.value[n] = br[n].answer;
+  return out;
+}
+
+}  // namespace granhydro
