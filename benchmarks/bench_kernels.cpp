@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "granhydro/boundary/walls.hpp"
+#include "granhydro/diagnostics/layer_diagnostics.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/primitives.hpp"
@@ -109,6 +110,24 @@ void BM_StepLimits(benchmark::State& st) {
   report(st, s.grid().cells(), 8.0 * 8);
 }
 BENCHMARK(BM_StepLimits)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// BD11's per-step layer statistics (three exact 1%-mass maxima, the |u_x| means, z_cm): the
+// passes of diagnostics/mass_percentile.hpp; counter `passes` is how many reductions over the cells.
+void BM_LayerDiagnostics(benchmark::State& st) {
+  Simulation& s = state();
+  StepDiagnostics d;
+  for (auto _ : st) layer_diagnostics(s.fields(), s.config().granular, 0.01, d);
+  report(st, s.grid().cells(), 8.0 * 6);  // n, u, c, p
+}
+BENCHMARK(BM_LayerDiagnostics)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// One quantity alone (the 1%-mass Mach number), for comparison.
+void BM_MassFractionMach(benchmark::State& st) {
+  Simulation& s = state();
+  for (auto _ : st) benchmark::DoNotOptimize(mass_fraction_maximum(s.fields(), CellQuantity::mach, 0.01));
+  report(st, s.grid().cells(), 8.0 * 5);  // n, u, c
+}
+BENCHMARK(BM_MassFractionMach)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // A whole RK2 step (both stages, boundaries, dt): the number runs report as cell-updates/s.
 void BM_FullStep(benchmark::State& st) {

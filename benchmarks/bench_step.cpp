@@ -48,7 +48,7 @@ struct GridCase {
   Simulation& get() {
     if (!sim) {
       sim = std::make_unique<Simulation>(cfg);
-      sim->set_per_step_mach(true);  // as `granhydro run` does on a driven plate
+      sim->set_per_step_diagnostics(true);  // as `granhydro run` does on a driven plate
       sim->advance_steps(warmup);
       sim->kernel_times().clear();
     }

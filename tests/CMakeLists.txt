@@ -31,6 +31,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_granular.cpp
   unit/test_granular_device.cpp
   unit/test_mass_fraction.cpp
+  unit/test_mass_percentile.cpp
   unit/test_memory.cpp
   unit/test_rkl2_coefficients.cpp
   unit/test_loops.cpp
@@ -83,6 +84,7 @@ endif()
 granhydro_add_tests(regression_tests regression 300
   regression/test_restart.cpp
   regression/test_cycles.cpp
+  regression/test_step_diagnostics.cpp
   regression/test_eos_table.cpp
 )
 add_test(NAME cli.bad_configs_exit_2_and_write_nothing

@@ -24,9 +24,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The checkpoint key of a cycle's step count bound by b.
-std::string bound_key(StepBound b) { return std::string("cycle_bound_") + step_bound_name(b); }
-
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--:--";
   const long v = long(s + 0.5);
@@ -64,18 +61,14 @@ class Runner {
       // a checkpoint without the key (older) gets the weight of its own state
       const double w = s.count("layer_weight") ? get("layer_weight") : sim_.totals().mass * cfg_.drive.g;
       stats_ = CycleStats(period_, w);
-      CycleStats::State cs{get("cycle_index"), get("cycle_steps"), get("cycle_dt_sum"), get("cycle_ma_max"),
-                           get("cycle_plate_force_max"), get("cycle_takeoff"), get("cycle_landing"),
-                           get("cycle_fallback_start"), get("cycle_contact"), get("cycle_contact_known")};
-      cs.sts_stages = get("cycle_sts_stages");
-      for (int b = 0; b < kStepBounds; ++b)
-        cs.bound_steps[b] = get(bound_key(StepBound(b)).c_str());
-      stats_.restore(cs, c.fallback_cells);
+      const auto named = [&get](const std::string& k) { return get(k.c_str()); };
+      stats_.restore(named, c.fallback_cells);
+      summary_.restore(named);
     } else {
       stats_ = CycleStats(period_, sim_.totals().mass * cfg_.drive.g);
     }
-    // the per-step 1%-mass Mach number (five reductions a step) only where it is written
-    sim_.set_per_step_mach(period_ > 0 || cfg_.output.history_steps > 0);
+    // the per-step layer statistics (three or four reductions a step) only where they are written
+    sim_.set_per_step_diagnostics(period_ > 0 || cfg_.output.history_steps > 0);
     // a restart keeps the rows up to its checkpoint (later ones were not reached)
     history_ = std::make_unique<CsvLog>(dir_ + "/history.csv", history_columns(),
                                         restart ? double(sim_.steps()) + 1 : -1.0);
@@ -116,9 +109,12 @@ class Runner {
       const double t = sim_.time();
       ma_since_history_ = std::fmax(ma_since_history_, sim_.diagnostics().ma_1pct);
       run_steps_.add(sim_.last_dt_taken(), sim_.last_step().sts_stages, sim_.last_step().bound);
-      if (cycles_ && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics().ma_1pct, sim_.diagnostics().plate_force,
-                                sim_.counters().fallback_cells, sim_.last_step().sts_stages, sim_.last_step().bound))
+      if (cycles_ && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics(), sim_.counters().fallback_cells,
+                                sim_.last_step().sts_stages, sim_.last_step().bound)) {
         cycles_->write(cycle_row(stats_.done()));
+        summary_.add(stats_.done());
+        write_cycle_summary();
+      }
       // an event that coincides with the end time (up to round-off) still happens
       const double tol = 1e-9 * std::fmax(period_, 1.0);
       if (std::fabs(t - t_snap) <= tol) snapshot();
@@ -156,6 +152,12 @@ class Runner {
   }
 
  private:
+  // Rewritten after every cycle: the last N cycles so far, consistent with cycles.csv after a kill.
+  void write_cycle_summary() {
+    CsvLog log(dir_ + "/cycles_summary.csv", summary_columns(), -1.0);
+    for (const auto& row : summary_rows(summary_)) log.write(row);
+  }
+
   void write_history() {
     history_->write(history_row(sim_, ma_since_history_));
     ma_since_history_ = 0;
@@ -203,6 +205,12 @@ class Runner {
                 "with half the dt\n",
                 c.energy_added, c.fallback_cells, c.step_retries);
     std::printf("  %s\n", run_steps_.text().c_str());
+    if (summary_.cycles() > 0) {
+      std::printf("  last %ld cycles (%ld to %ld; cycles_summary.csv) %14s %12s\n", summary_.cycles(),
+                  summary_.first_cycle(), summary_.last_cycle(), "mean", "sd");
+      for (const SummaryLine& l : summary_.lines())
+        std::printf("    %-40s %12.6g %12.6g\n", l.quantity, l.mean, l.sd);
+    }
     double total = 0;
     for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
     std::printf("  %-20s %10s %7s\n", "kernel", "seconds", "share");
@@ -271,18 +279,8 @@ class Runner {
                  {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)},
                  {"fallback_cells", c.fallback_cells}, {"step_retries", c.step_retries},
                  {"ma_since_history", ma_since_history_}};
-    const CycleStats::State cs = stats_.state();
-    const double weight = stats_.weight();
-    const std::pair<const char*, double> cycle_scalars[] = {
-        {"layer_weight", weight},           {"cycle_index", cs.cycle},
-        {"cycle_steps", cs.steps},          {"cycle_dt_sum", cs.dt_sum},
-        {"cycle_ma_max", cs.ma_max},        {"cycle_plate_force_max", cs.plate_force_max},
-        {"cycle_takeoff", cs.takeoff},      {"cycle_landing", cs.landing},
-        {"cycle_fallback_start", cs.fallback_start}, {"cycle_contact", cs.contact},
-        {"cycle_contact_known", cs.contact_known}};
-    for (const auto& kv : cycle_scalars) s.scalars[kv.first] = kv.second;
-    s.scalars["cycle_sts_stages"] = cs.sts_stages;
-    for (int b = 0; b < kStepBounds; ++b) s.scalars[bound_key(StepBound(b))] = cs.bound_steps[b];
+    stats_.save(s.scalars);
+    summary_.save(s.scalars);
     s.config = to_toml(cfg_);
     s.version = version_string();
     write_checkpoint(dir_ + "/checkpoint.h5", s);
@@ -300,6 +298,7 @@ class Runner {
   std::unique_ptr<CsvLog> history_;
   std::unique_ptr<CsvLog> cycles_;
   CycleStats stats_;
+  CycleSummary summary_{cfg_.output.summary_cycles};  // the last N completed cycles
   StepTally run_steps_;  // the steps of this process, for the summary
   double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
   std::string ckpt_path_;  // the last checkpoint written, empty before the first

@@ -9,7 +9,8 @@ namespace granhydro {
 std::vector<std::string> history_columns() {
   return {"step",           "time",           "cycle",         "dt",           "mass",
           "momentum_x",     "momentum_y",     "momentum_z",    "energy",       "kinetic",
-          "ma_1pct",        "ma_max_1pct",    "plate_force",   "nu_floor_cells", "floor_mass_added",
+          "ma_1pct",        "ma_max_1pct",    "dpdz_1pct",     "dpdx_1pct",    "ux_mass_mean",
+          "ux_layer_mean",  "z_cm",           "plate_force",   "nu_floor_cells", "floor_mass_added",
           "floor_energy_added", "T_floor_cells", "cap_cells",   "fallback_cells", "step_retries",
           "sts_stages",     "dt_bound"};
 }
@@ -17,7 +18,8 @@ std::vector<std::string> history_columns() {
 std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
   const Totals t = sim.totals();
   const Counters& c = sim.counters();
-  const double ma = sim.mass_fraction_max(CellQuantity::mach);
+  const StepDiagnostics& d = sim.state_diagnostics();
+  const double ma = d.ma_1pct;
   using C = CsvCell;
   return {C::count(double(sim.steps())),
           C::exact(sim.time()),
@@ -31,7 +33,12 @@ std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
           C::digits_of(t.kinetic, 9),
           C::digits_of(ma, 6),
           C::digits_of(std::fmax(ma, ma_max), 6),
-          C::digits_of(sim.diagnostics().plate_force, 9),
+          C::digits_of(d.dpdz_1pct, 9),
+          C::digits_of(d.dpdx_1pct, 9),
+          C::digits_of(d.ux_mass, 9),
+          C::digits_of(d.ux_layer, 9),
+          C::digits_of(d.z_cm, 9),
+          C::digits_of(d.plate_force, 9),
           C::count(c.nu_floor_cells),
           C::digits_of(c.mass_added, 9),
           C::digits_of(c.energy_added, 9),
@@ -44,8 +51,10 @@ std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
 }
 
 std::vector<std::string> cycle_columns() {
-  std::vector<std::string> c{"cycle",         "steps",         "dt_mean",        "ma_max_1pct",   "plate_force_max",
-                             "takeoff_phase", "landing_phase", "fallback_cells", "sts_stages_mean"};
+  std::vector<std::string> c{"cycle",           "steps",          "dt_mean",       "ma_max_1pct",
+                             "dpdz_1pct_mean",  "dpdx_1pct_mean", "ux_mass_mean",  "ux_layer_mean",
+                             "plate_force_max", "takeoff_phase",  "landing_phase", "fallback_cells",
+                             "sts_stages_mean"};
   // then the share of the cycle's steps each limit bound: bound_acoustic, ..., bound_retry
   for (int b = 0; b < kStepBounds; ++b) c.push_back(std::string("bound_") + step_bound_name(StepBound(b)));
   return c;
@@ -54,13 +63,30 @@ std::vector<std::string> cycle_columns() {
 std::vector<CsvCell> cycle_row(const CycleRow& r) {
   const double steps = r.steps > 0 ? double(r.steps) : 1.0;
   using C = CsvCell;
-  std::vector<CsvCell> row{C::count(double(r.cycle)),         C::count(double(r.steps)),
-                           C::digits_of(r.dt_sum / steps, 9),  C::digits_of(r.ma_max, 6),
+  std::vector<CsvCell> row{C::count(double(r.cycle)),
+                           C::count(double(r.steps)),
+                           C::digits_of(r.dt_sum / steps, 9),
+                           C::digits_of(r.ma_max, 6),
+                           C::digits_of(r.time_mean(r.dpdz_dt), 9),
+                           C::digits_of(r.time_mean(r.dpdx_dt), 9),
+                           C::digits_of(r.time_mean(r.ux_mass_dt), 9),
+                           C::digits_of(r.time_mean(r.ux_layer_dt), 9),
                            C::digits_of(r.plate_force_max, 6), C::digits_of(r.takeoff_phase, 6),
                            C::digits_of(r.landing_phase, 6),   C::count(r.fallback_cells),
                            C::digits_of(r.sts_stages / steps, 4)};
   for (int b = 0; b < kStepBounds; ++b) row.push_back(C::digits_of(r.bound_steps[b] / steps, 4));
   return row;
+}
+
+std::vector<std::string> summary_columns() { return {"quantity", "mean", "sd", "cycles", "first_cycle", "last_cycle"}; }
+
+std::vector<std::vector<CsvCell>> summary_rows(const CycleSummary& s) {
+  using C = CsvCell;
+  std::vector<std::vector<CsvCell>> rows;
+  for (const SummaryLine& l : s.lines())
+    rows.push_back({C::text(l.quantity), C::digits_of(l.mean, 9), C::digits_of(l.sd, 9), C::count(double(l.cycles)),
+                    C::count(double(s.first_cycle())), C::count(double(s.last_cycle()))});
+  return rows;
 }
 
 }  // namespace granhydro

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "granhydro/boundary/walls.hpp"
+#include "granhydro/diagnostics/layer_diagnostics.hpp"
 #include "granhydro/mesh/interior_walk.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/positivity.hpp"
@@ -211,10 +212,7 @@ double Simulation::step(double dt_cap) {
   ++step_;
   dt_last_ = dt_free;
   dt_taken_ = dt;
-  if (per_step_mach_) {
-    KernelTimes::Scope s(times_, "diagnostics");
-    diag_.ma_1pct = mass_fraction_max(CellQuantity::mach);
-  }
+  if (per_step_diagnostics_) state_diagnostics();
   return dt;
 }
 
@@ -239,6 +237,17 @@ void Simulation::advance_steps(long n) {
 
 Totals Simulation::totals() const { return granhydro::totals(fields_); }
 
+const StepDiagnostics& Simulation::state_diagnostics() {
+  if (diag_.state_step != step_) {
+    KernelTimes::Scope s(times_, "layer_diagnostics");
+    layer_diagnostics(fields_, cfg_.granular, cfg_.output.mass_fraction, diag_);
+    diag_.state_step = step_;
+  }
+  return diag_;
+}
+
+double Simulation::mass_fraction_max(CellQuantity q) { return mass_fraction_max(q, cfg_.output.mass_fraction); }
+
 double Simulation::mass_fraction_max(CellQuantity q, double fraction) {
   return mass_fraction_maximum(fields_, q, fraction);
 }
@@ -256,6 +265,7 @@ void Simulation::set_state(const StateFunction& fn) {
   });
   Kokkos::deep_copy(fields_.U, h);
   refresh_primitives(t_);
+  diag_.state_step = -1;  // a new state at the same step
 }
 
 std::vector<double> Simulation::primitive(int var) {
@@ -292,6 +302,7 @@ void Simulation::restore(const std::vector<double>& u, double t, long step, doub
   const Counters keep = c;
   refresh_primitives(t_);  // a restored state is never below its floors, so this adds nothing
   counters_ = keep;
+  diag_.state_step = -1;
 }
 
 }  // namespace granhydro

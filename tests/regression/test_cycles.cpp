@@ -99,9 +99,10 @@ TEST(Cycles, MaMaxIsOverEveryStepAndIndependentOfTheHistoryInterval) {
   EXPECT_NEAR(sparse_max, all, 1e-5 * all);
 }
 
-// A run stopped in the middle of a cycle and restarted writes the same cycles.csv and history as an
-// uninterrupted one: the cycle in progress and the per-step maximum since the last history line
-// travel in the checkpoint.
+// A run stopped in the middle of a cycle and restarted writes the same cycles.csv, cycles_summary.csv
+// and history as an uninterrupted one: the cycle in progress (its maxima and time integrals), the
+// last N cycles of the summary and the per-step maximum since the last history line travel in the
+// checkpoint.
 TEST(Cycles, RestartMidCycleContinuesTheCycleRowsBitForBit) {
   char tmpl[] = "/tmp/granhydro_cycles_rs_XXXXXX";
   const std::string root = mkdtemp(tmpl);
@@ -110,6 +111,7 @@ TEST(Cycles, RestartMidCycleContinuesTheCycleRowsBitForBit) {
   ASSERT_EQ(run_column(root + "/b", 50, 3, "", 400), 0);  // a multiple of history_steps: no extra row
   ASSERT_EQ(run_column(root + "/b", 50, 3, root + "/b/checkpoint.h5", 0), 0);
   EXPECT_EQ(read_all(root + "/a/cycles.csv"), read_all(root + "/b/cycles.csv"));
+  EXPECT_EQ(read_all(root + "/a/cycles_summary.csv"), read_all(root + "/b/cycles_summary.csv"));
   EXPECT_EQ(read_all(root + "/a/history.csv"), read_all(root + "/b/history.csv"));
   EXPECT_EQ(read_csv(root + "/a/cycles.csv").size(), 4u);
 }

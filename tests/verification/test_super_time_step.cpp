@@ -182,14 +182,13 @@ std::vector<CycleRow> column_cycles(Parabolic parabolic, double cfl, int cycles)
   c.numerics.parabolic = parabolic;
   c.numerics.cfl = cfl;
   Simulation sim(c);
-  sim.set_per_step_mach(true);
+  sim.set_per_step_diagnostics(true);
   const double P = sim.plate().period();
   CycleStats stats(P, sim.totals().mass * c.drive.g);
   std::vector<CycleRow> rows;
   while (sim.time() < cycles * P * (1 - 1e-12)) {
     sim.step_towards(cycles * P);
-    if (stats.add(sim.time(), sim.last_dt_taken(), sim.diagnostics().ma_1pct, sim.diagnostics().plate_force,
-                  sim.counters().fallback_cells))
+    if (stats.add(sim.time(), sim.last_dt_taken(), sim.diagnostics(), sim.counters().fallback_cells))
       rows.push_back(stats.done());
   }
   return rows;

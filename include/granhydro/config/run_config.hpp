@@ -131,6 +131,10 @@ struct OutputConfig {
   double checkpoint_cycles = 1.0;  // checkpoint every this many cycles; 0 = off
   double wall_limit_s = 0.0;     // checkpoint and stop after this wall time; 0 = none
   double progress_s = 5.0;       // progress line every this many seconds
+  // BD11 §IV's statistic: the largest value held by at least this fraction of the layer's mass
+  // (Ma_max, |dp/dz|_max, |dp/dx|_max; diagnostics/mass_percentile.hpp), 0 <= fraction <= 1.
+  double mass_fraction = 0.01;
+  long summary_cycles = 6;       // mean and standard deviation over the last N cycles (BD11: 6)
 };
 
 struct SimConfig {

@@ -1,11 +1,16 @@
 #pragma once
 // Per-cycle statistics of a driven run, accumulated from every step (host, plain numbers): the
-// steps and mean dt, the 1%-mass Mach number's maximum over every step of the cycle (BD11's
-// Ma_max, not a sample at history lines), the plate force and the take-off and landing phases,
-// the RKL2 stages, and which limit bound the steps.
+// steps and mean dt, BD11 §IV's measures (Ma_max, the maximum over every step of the cycle of the
+// 1%-mass Mach number, not a sample at history lines; the time averages over the cycle of the
+// 1%-mass |dp/dz| and |dp/dx| and of the mean |u_x|), the plate force and the take-off and landing
+// phases, the RKL2 stages, and which limit bound the steps.
 #include <cmath>
+#include <functional>
+#include <map>
+#include <string>
 
 #include "granhydro/diagnostics/step_bound.hpp"
+#include "granhydro/diagnostics/step_diagnostics.hpp"
 
 namespace granhydro {
 
@@ -14,12 +19,20 @@ struct CycleRow {
   long steps = 0;
   double dt_sum = 0;          // mean dt = dt_sum / steps
   double ma_max = 0;          // max over the cycle's steps of the 1%-mass Mach number
+  // Time integrals over the cycle, sum of dt x the value after the step; / dt_sum for the mean.
+  double dpdz_dt = 0;         // of the 1%-mass |dp/dz| (BD11's <|dp/dz|_max>)
+  double dpdx_dt = 0;         // of the 1%-mass |dp/dx| (BD11's <|dp/dx|_max>)
+  double ux_mass_dt = 0;      // of the mass-weighted mean |u_x| (BD11's <|u_x|>)
+  double ux_layer_dt = 0;     // of the mean |u_x| over the layer's cells
   double plate_force_max = 0; // largest plate force of a step, in units of the layer's weight m g
   double takeoff_phase = -1;  // ft of the first contact -> flight transition in the cycle, -1 none
   double landing_phase = -1;  // ft of the first flight -> contact transition in the cycle, -1 none
   double fallback_cells = 0;  // positivity-fallback cell updates during the cycle
   double sts_stages = 0;      // RKL2 stages summed over the steps (mean = sts_stages / steps)
   double bound_steps[kStepBounds] = {};  // steps each limit bound (StepBound order)
+
+  // The time mean over the cycle of one of the integrals above.
+  double time_mean(double integral) const { return dt_sum > 0 ? integral / dt_sum : 0.0; }
 };
 
 // In contact while the plate pushes with more than this fraction of the layer's weight m g: the
@@ -31,10 +44,11 @@ class CycleStats {
   CycleStats() = default;
   CycleStats(double period, double weight) : period_(period), weight_(weight) {}
 
-  // After every step: the time it ended at, its dt, the 1%-mass Ma after it, the plate force over
-  // it, the run's running fallback count, its RKL2 stages and what bound it. Returns true when the
-  // step completed a cycle; the completed row is then in `done()`.
-  bool add(double t, double dt, double ma, double plate_force, double fallback_total, int stages = 0,
+  // After every step: the time it ended at, its dt, its diagnostics (the layer statistics of the
+  // state after it, the plate force over it), the run's running fallback count, its RKL2 stages
+  // and what bound it. Returns true when the step completed a cycle; the completed row is then in
+  // `done()`.
+  bool add(double t, double dt, const StepDiagnostics& d, double fallback_total, int stages = 0,
            StepBound bound = StepBound::acoustic) {
     bool completed = false;
     const double c = t / period_;
@@ -46,7 +60,7 @@ class CycleStats {
       fallback_start_ = fallback_prev_;
     }
     const double phase = c - std::floor(c);
-    const double f = weight_ > 0 ? plate_force / weight_ : 0.0;
+    const double f = weight_ > 0 ? d.plate_force / weight_ : 0.0;
     const bool contact = f > kContactForce;
     if (contact_known_ && contact != contact_) {
       if (!contact && row_.takeoff_phase < 0) row_.takeoff_phase = phase;
@@ -56,7 +70,13 @@ class CycleStats {
     contact_known_ = true;
     ++row_.steps;
     row_.dt_sum += dt;
-    row_.ma_max = std::fmax(row_.ma_max, ma);
+    row_.ma_max = std::fmax(row_.ma_max, d.ma_1pct);
+    // A time average: each step's value after it stands for the whole step (BD11 averages "over
+    // all times in the cycle"; the steps' dt vary through a cycle, so each counts for its dt).
+    row_.dpdz_dt += dt * d.dpdz_1pct;
+    row_.dpdx_dt += dt * d.dpdx_1pct;
+    row_.ux_mass_dt += dt * d.ux_mass;
+    row_.ux_layer_dt += dt * d.ux_layer;
     row_.plate_force_max = std::fmax(row_.plate_force_max, f);
     row_.sts_stages += stages;
     if (int(bound) >= 0 && int(bound) < kStepBounds) row_.bound_steps[int(bound)] += 1;
@@ -73,38 +93,51 @@ class CycleStats {
   const CycleRow& current() const { return row_; }
   double weight() const { return weight_; }
 
-  // For checkpoints: the state of the cycle in progress, as numbers, and back.
-  struct State {
-    double cycle, steps, dt_sum, ma_max, plate_force_max, takeoff, landing, fallback_start, contact, contact_known;
-    double sts_stages = 0;
-    double bound_steps[kStepBounds] = {};
-  };
-  State state() const {
-    State s{double(row_.cycle), double(row_.steps), row_.dt_sum, row_.ma_max, row_.plate_force_max,
-            row_.takeoff_phase, row_.landing_phase, fallback_start_, contact_ ? 1.0 : 0.0,
-            contact_known_ ? 1.0 : 0.0};
-    s.sts_stages = row_.sts_stages;
-    for (int b = 0; b < kStepBounds; ++b) s.bound_steps[b] = row_.bound_steps[b];
-    return s;
+  // For checkpoints: the state of the cycle in progress, as named numbers (the `cycle_*` scalars
+  // of a checkpoint), and back. A name missing from an older checkpoint reads as 0.
+  void save(std::map<std::string, double>& s) const {
+    s["layer_weight"] = weight_;
+    s["cycle_index"] = double(row_.cycle);
+    s["cycle_steps"] = double(row_.steps);
+    s["cycle_dt_sum"] = row_.dt_sum;
+    s["cycle_ma_max"] = row_.ma_max;
+    s["cycle_dpdz_dt"] = row_.dpdz_dt;
+    s["cycle_dpdx_dt"] = row_.dpdx_dt;
+    s["cycle_ux_mass_dt"] = row_.ux_mass_dt;
+    s["cycle_ux_layer_dt"] = row_.ux_layer_dt;
+    s["cycle_plate_force_max"] = row_.plate_force_max;
+    s["cycle_takeoff"] = row_.takeoff_phase;
+    s["cycle_landing"] = row_.landing_phase;
+    s["cycle_fallback_start"] = fallback_start_;
+    s["cycle_contact"] = contact_ ? 1.0 : 0.0;
+    s["cycle_contact_known"] = contact_known_ ? 1.0 : 0.0;
+    s["cycle_sts_stages"] = row_.sts_stages;
+    for (int b = 0; b < kStepBounds; ++b) s[bound_key(b)] = row_.bound_steps[b];
   }
-  void restore(const State& s, double fallback_total) {
+  void restore(const std::function<double(const std::string&)>& get, double fallback_total) {
     row_ = CycleRow{};
-    row_.cycle = long(s.cycle);
-    row_.steps = long(s.steps);
-    row_.dt_sum = s.dt_sum;
-    row_.ma_max = s.ma_max;
-    row_.plate_force_max = s.plate_force_max;
-    row_.takeoff_phase = s.takeoff;
-    row_.landing_phase = s.landing;
-    row_.sts_stages = s.sts_stages;
-    for (int b = 0; b < kStepBounds; ++b) row_.bound_steps[b] = s.bound_steps[b];
-    fallback_start_ = s.fallback_start;
+    row_.cycle = long(get("cycle_index"));
+    row_.steps = long(get("cycle_steps"));
+    row_.dt_sum = get("cycle_dt_sum");
+    row_.ma_max = get("cycle_ma_max");
+    row_.dpdz_dt = get("cycle_dpdz_dt");
+    row_.dpdx_dt = get("cycle_dpdx_dt");
+    row_.ux_mass_dt = get("cycle_ux_mass_dt");
+    row_.ux_layer_dt = get("cycle_ux_layer_dt");
+    row_.plate_force_max = get("cycle_plate_force_max");
+    row_.takeoff_phase = get("cycle_takeoff");
+    row_.landing_phase = get("cycle_landing");
+    row_.sts_stages = get("cycle_sts_stages");
+    for (int b = 0; b < kStepBounds; ++b) row_.bound_steps[b] = get(bound_key(b));
+    fallback_start_ = get("cycle_fallback_start");
     fallback_prev_ = fallback_total;
-    contact_ = s.contact != 0;
-    contact_known_ = s.contact_known != 0;
+    contact_ = get("cycle_contact") != 0;
+    contact_known_ = get("cycle_contact_known") != 0;
   }
 
  private:
+  // The checkpoint name of a cycle's step count bound by limit b.
+  static std::string bound_key(int b) { return std::string("cycle_bound_") + step_bound_name(StepBound(b)); }
   bool close(double fallback_total) {
     done_ = row_;
     done_.fallback_cells = fallback_total - fallback_start_;

@@ -10,6 +10,7 @@
 #include "granhydro/boundary/halo.hpp"
 #include "granhydro/boundary/plate.hpp"
 #include "granhydro/diagnostics/step_bound.hpp"
+#include "granhydro/diagnostics/step_diagnostics.hpp"
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
 #include "granhydro/driver/solver_error.hpp"
@@ -28,13 +29,6 @@ struct Counters {
   double nu_floor_cells = 0, mass_added = 0, T_floor_cells = 0, energy_added = 0, cap_cells = 0;
   double fallback_cells = 0;  // cell updates redone first-order by the positivity fallback
   double step_retries = 0;    // steps retaken with half the dt (fallback still inadmissible)
-};
-
-// Per-step diagnostics of the last step (on the device, no field copied to the host).
-struct StepDiagnostics {
-  double plate_force = 0;    // force of the plate on the grains over the step (RK-weighted), >= 0
-  double ceiling_force = 0;  // force of the ceiling on the grains, >= 0 (pushing down)
-  double ma_1pct = 0;        // 1%-of-mass Mach number after the step (when enabled)
 };
 
 // How the last step went.
@@ -71,17 +65,25 @@ class Simulation {
   const SimConfig& config() const { return cfg_; }
   const Counters& counters() const { return counters_; }
   const StepLimits& limits() const { return limits_; }
+  // The wall forces of the last step and, when per-step diagnostics are on, the layer statistics
+  // of the state after it (diagnostics/step_diagnostics.hpp).
   const StepDiagnostics& diagnostics() const { return diag_; }
+  // The same with the layer statistics of the current state, computed now if the steps have not
+  // (the initial state, a run without per-step diagnostics).
+  const StepDiagnostics& state_diagnostics();
   const StepInfo& last_step() const { return info_; }
   bool split() const { return split_; }  // RKL2 super-time-stepping of the parabolic part
-  // Evaluate the 1%-mass Mach number after every step (off by default: tests that do not need it).
-  void set_per_step_mach(bool on) { per_step_mach_ = on; }
+  // Evaluate the layer statistics (1%-mass Ma, |dp/dz|, |dp/dx|, mean |u_x|, z_cm) after every
+  // step (off by default: tests that do not need them).
+  void set_per_step_diagnostics(bool on) { per_step_diagnostics_ = on; }
   KernelTimes& kernel_times() { return times_; }
   const Fields& fields() const { return fields_; }
 
   Totals totals() const;
-  // Mass-weighted 1%-of-mass maximum of a quantity (BD11 §IV), on the current state.
-  double mass_fraction_max(CellQuantity q, double fraction = 0.01);
+  // Mass-weighted upper percentile of a quantity (BD11 §IV: its "1%-of-mass maximum"), exact, on
+  // the current state; by default at output.mass_fraction.
+  double mass_fraction_max(CellQuantity q);
+  double mass_fraction_max(CellQuantity q, double fraction);
 
   // Replace the state by a primitive-state function of the cell centre (host; tests, set-ups).
   void set_state(const StateFunction& fn);
@@ -124,7 +126,7 @@ class Simulation {
   Counters counters_;
   StepLimits limits_;
   StepDiagnostics diag_;
-  bool per_step_mach_ = false;
+  bool per_step_diagnostics_ = false;
   bool split_ = false;
   StepInfo info_;
   KernelTimes times_;

@@ -1,0 +1,271 @@
+// The exact mass-weighted percentile (diagnostics/mass_percentile.hpp) equals a brute-force sort of
+// every cell on the host, bit for bit, on every execution space built (the default one and
+// Serial): random values and masses on small and large boxes (so the gather runs alone, after one
+// histogram level and after several), ties, a value repeated across the bracket, all the mass in
+// one cell, cells without mass, fractions 0 and 1, no mass at all; and BD11's layer statistics
+// (diagnostics/layer_diagnostics.hpp) against their host definitions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "granhydro/diagnostics/cell_quantities.hpp"
+#include "granhydro/diagnostics/layer_diagnostics.hpp"
+#include "granhydro/diagnostics/mass_percentile.hpp"
+#include "granhydro/driver/simulation.hpp"
+
+using namespace granhydro;
+
+namespace {
+
+// The definition, by sorting: the largest value q_c of a cell with mass such that the cells with
+// q >= q_c hold at least fraction x the total mass.
+double host_percentile(const std::vector<double>& q, const std::vector<double>& m, double fraction) {
+  std::vector<std::pair<double, double>> c;
+  double total = 0;
+  for (size_t i = 0; i < q.size(); ++i)
+    if (m[i] > 0) {
+      c.push_back({q[i], m[i]});
+      total += m[i];
+    }
+  if (c.empty()) return 0.0;
+  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second > b.second);
+  });
+  if (fraction <= 0) return c.front().first;
+  if (fraction >= 1) return c.back().first;
+  double cum = 0;
+  for (const auto& x : c) {
+    cum += x.second;
+    if (cum >= fraction * total) return x.first;
+  }
+  return c.back().first;
+}
+
+// Two quantities per cell from device views (so two brackets that finish at different levels), and
+// the mass as the evaluator's sum, over an nx x nz box (index k nx + i).
+template <class Space>
+struct ViewValues {
+  static constexpr int kQuantities = 2, kSums = 1;
+  using View = Kokkos::View<double*, typename Space::memory_space>;
+  View a, b, m;
+  int nx;
+  KOKKOS_INLINE_FUNCTION double mass(int k, int, int i) const { return m(k * nx + i); }
+  KOKKOS_INLINE_FUNCTION void values(int k, int, int i, double* q) const {
+    q[0] = a(k * nx + i);
+    q[1] = b(k * nx + i);
+  }
+  KOKKOS_INLINE_FUNCTION void sums(int k, int, int i, double* s) const { s[0] += m(k * nx + i); }
+};
+
+template <class Space>
+typename ViewValues<Space>::View to_device(const std::vector<double>& v, const char* name) {
+  typename ViewValues<Space>::View d(std::string(name), v.size());
+  auto h = Kokkos::create_mirror_view(d);
+  for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+  Kokkos::deep_copy(d, h);
+  return d;
+}
+
+struct Case {
+  std::vector<double> a, b, m;
+  int nx = 1, nz = 1;
+};
+
+template <class Space>
+MassPercentiles<2, 1> device_percentiles(const Case& c, double fraction) {
+  const ViewValues<Space> e{to_device<Space>(c.a, "a"), to_device<Space>(c.b, "b"), to_device<Space>(c.m, "m"), c.nx};
+  return mass_fraction_maxima<Space>(e, Box{0, 0, 0, c.nx, 1, c.nz}, fraction);
+}
+
+// Random values (a: uniform, b: heavy-tailed, like Ma over a layer and its gas) and masses spread
+// over 6 decades, a tenth of the cells without mass.
+Case random_case(int nx, int nz, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 2.0);
+  Case c;
+  c.nx = nx;
+  c.nz = nz;
+  for (int i = 0; i < nx * nz; ++i) {
+    c.a.push_back(u(rng) * 20.0);
+    c.b.push_back(std::exp(g(rng)));
+    c.m.push_back(u(rng) < 0.1 ? 0.0 : std::pow(10.0, -6.0 * u(rng)));
+  }
+  return c;
+}
+
+constexpr double kFractions[] = {0.0, 1e-5, 1e-3, 0.01, 0.1, 0.5, 0.9, 0.999999, 1.0};
+
+template <class Space>
+void expect_exact(const Case& c, const char* what) {
+  for (const double f : kFractions) {
+    const auto r = device_percentiles<Space>(c, f);
+    EXPECT_EQ(r.value[0], host_percentile(c.a, c.m, f)) << what << ", fraction " << f;
+    EXPECT_EQ(r.value[1], host_percentile(c.b, c.m, f)) << what << ", fraction " << f;
+  }
+}
+
+}  // namespace
+
+template <class Space>
+class MassPercentile : public ::testing::Test {};
+
+using Spaces = ::testing::Types<Kokkos::DefaultExecutionSpace
+#if defined(KOKKOS_ENABLE_SERIAL)
+                                ,
+                                Kokkos::Serial
+#endif
+                                >;
+TYPED_TEST_SUITE(MassPercentile, Spaces);
+
+TYPED_TEST(MassPercentile, RandomFieldsEqualTheHostSortExactly) {
+  using Space = TypeParam;
+  // 40 cells: gathered at once; 168 x 160 (BD11's quasi-2D grid at Delta = sigma): one histogram
+  // level; 400 x 500: two or more
+  const int sizes[][2] = {{1, 1}, {8, 5}, {168, 160}, {400, 500}};
+  unsigned seed = 1;
+  for (const auto& s : sizes) {
+    const Case c = random_case(s[0], s[1], seed++);
+    expect_exact<Space>(c, "random");
+    const auto r = device_percentiles<Space>(c, 0.01);
+    double total = 0;
+    for (double m : c.m) total += m;
+    EXPECT_NEAR(r.mass, total, 1e-12 * total);
+    EXPECT_NEAR(r.sums[0], total, 1e-12 * total);
+    if (s[0] * s[1] > 100000) {
+      EXPECT_GE(r.passes, 4) << "a large box refines more than one level";
+    }
+    if (s[0] * s[1] > 1 && s[0] * s[1] <= 512) {
+      EXPECT_EQ(r.passes, 2) << "a small box is gathered at once";
+    }
+  }
+}
+
+TYPED_TEST(MassPercentile, TiesAndAValueRepeatedAcrossTheBracket) {
+  using Space = TypeParam;
+  // every cell the same value: the range pass alone answers
+  Case same;
+  same.nx = 200;
+  same.nz = 200;
+  same.a.assign(40000, 0.75);
+  same.b.assign(40000, 3.0);
+  same.m.assign(40000, 1.0);
+  expect_exact<Space>(same, "one value");
+  EXPECT_EQ(device_percentiles<Space>(same, 0.01).passes, 1);
+
+  // 5000 cells share the value 0.5 and straddle the 1% point, far more than one gather holds:
+  // refinement must close on the tie, not gather it
+  Case tie = random_case(200, 200, 7);
+  const size_t cells = tie.a.size();
+  for (size_t i = 0; i < cells; ++i) {
+    tie.m[i] = 1.0;
+    tie.a[i] = i < 200 ? 1.0 + 1e-3 * double(i) : (i < 5200 ? 0.5 : 0.4 * double(i) / double(cells));
+  }
+  expect_exact<Space>(tie, "repeated value");
+  const auto r = device_percentiles<Space>(tie, 0.01);  // 400 of 40000: 200 above, the tie crosses
+  EXPECT_EQ(r.value[0], 0.5);
+  EXPECT_LE(r.passes, 4);
+
+  // integer masses, so the mass from the top meets fraction x total exactly: ">=" decides
+  Case steps;
+  steps.nx = 100;
+  for (int i = 0; i < 100; ++i) {
+    steps.a.push_back(double(100 - i));  // 100, 99, ..., 1
+    steps.b.push_back(double(i % 10));   // ten values, ten cells each
+    steps.m.push_back(1.0);
+  }
+  EXPECT_EQ(device_percentiles<Space>(steps, 0.01).value[0], 100.0);  // one cell holds 1%
+  EXPECT_EQ(device_percentiles<Space>(steps, 0.015).value[0], 99.0);  // two are needed
+  EXPECT_EQ(device_percentiles<Space>(steps, 0.10).value[1], 9.0);    // the ten 9s hold exactly 10%
+  EXPECT_EQ(device_percentiles<Space>(steps, 0.1000001).value[1], 8.0);
+  expect_exact<Space>(steps, "integer masses");
+}
+
+TYPED_TEST(MassPercentile, OneCellAllTheMassZeroMassCellsAndNoMass) {
+  using Space = TypeParam;
+  Case one = random_case(168, 160, 3);
+  for (double& m : one.m) m = 0.0;
+  one.m[12345] = 2.5;  // every fraction is this cell's value
+  expect_exact<Space>(one, "one cell");
+  for (const double f : kFractions) {
+    const auto r = device_percentiles<Space>(one, f);
+    EXPECT_EQ(r.value[0], one.a[12345]) << f;
+    EXPECT_EQ(r.value[1], one.b[12345]) << f;
+  }
+  // a cell without mass holds the largest and the smallest value: fractions 0 and 1 ignore it
+  Case edges = random_case(168, 160, 4);
+  edges.a[7] = 1e6;
+  edges.a[8] = -1e6;
+  edges.m[7] = edges.m[8] = 0.0;
+  EXPECT_LT(device_percentiles<Space>(edges, 0.0).value[0], 20.0);
+  EXPECT_GE(device_percentiles<Space>(edges, 1.0).value[0], 0.0);
+  expect_exact<Space>(edges, "massless extremes");
+  // no mass at all: 0
+  Case none = random_case(20, 20, 5);
+  for (double& m : none.m) m = 0.0;
+  for (const double f : kFractions) {
+    const auto r = device_percentiles<Space>(none, f);
+    EXPECT_EQ(r.value[0], 0.0);
+    EXPECT_EQ(r.value[1], 0.0);
+    EXPECT_EQ(r.mass, 0.0);
+  }
+}
+
+// The solver's own statistics, on a random state of a walled quasi-2D box: the three 1%-mass maxima
+// equal the host sort of the same per-cell functions, the means their sums, on each space.
+TYPED_TEST(MassPercentile, LayerStatisticsEqualTheirHostDefinitions) {
+  using Space = TypeParam;
+  if (!Kokkos::SpaceAccessibility<Space, ExecSpace::memory_space>::accessible) GTEST_SKIP();
+  SimConfig c;
+  c.grid = GridConfig{48, 1, 40, 48.0, 1.0, 40.0, false};
+  Simulation sim(c);
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sim.set_state([&](double, double, double z) {
+    PointState p;
+    p.n = z < 10 ? 0.3 + 0.6 * u(rng) : 1e-4 * u(rng) + 1e-6;  // a layer under a dilute gas
+    p.T = 0.01 + u(rng);
+    p.u[0] = 4 * (u(rng) - 0.5);
+    p.u[2] = 6 * (u(rng) - 0.5);
+    return p;
+  });
+  const Fields& f = sim.fields();
+  const Grid& gr = f.grid;
+  auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.W);
+  std::vector<double> ma, dpdz, dpdx, n;
+  double m = 0, nux = 0, nz = 0, layer = 0, layer_ux = 0;
+  const double n_layer = Granular(c.granular).number_density(kLayerNu);
+  for (int k = gr.gz; k < gr.gz + gr.nz; ++k)
+    for (int i = gr.gx; i < gr.gx + gr.nx; ++i) {
+      ma.push_back(mach_number(W, k, 0, i));
+      dpdz.push_back(std::fabs(pressure_gradient<2>(W, k, 0, i, 1.0 / gr.dz)));
+      dpdx.push_back(std::fabs(pressure_gradient<0>(W, k, 0, i, 1.0 / gr.dx)));
+      n.push_back(W(PN, k, 0, i));
+      m += n.back();
+      nux += n.back() * std::fabs(W(PVX, k, 0, i));
+      nz += n.back() * (k - gr.gz + 0.5) * gr.dz;
+      if (n.back() >= n_layer) {
+        layer += 1;
+        layer_ux += std::fabs(W(PVX, k, 0, i));
+      }
+    }
+  for (const double fr : {0.01, 0.2}) {
+    StepDiagnostics d;
+    layer_diagnostics<Space>(f, c.granular, fr, d);
+    EXPECT_DOUBLE_EQ(d.ma_1pct, host_percentile(ma, n, fr));
+    EXPECT_DOUBLE_EQ(d.dpdz_1pct, host_percentile(dpdz, n, fr));
+    EXPECT_DOUBLE_EQ(d.dpdx_1pct, host_percentile(dpdx, n, fr));
+    EXPECT_NEAR(d.ux_mass, nux / m, 1e-13);
+    EXPECT_NEAR(d.z_cm, nz / m, 1e-12);
+    EXPECT_EQ(d.layer_cells, layer);
+    EXPECT_EQ(layer, 48.0 * 10) << "the layer is the ten dense rows";
+    EXPECT_NEAR(d.ux_layer, layer_ux / layer, 1e-13);
+    // and the single-quantity entry point agrees
+    EXPECT_EQ(mass_fraction_maximum(f, CellQuantity::mach, fr), d.ma_1pct);
+  }
+}
