@@ -93,12 +93,15 @@ struct CellWalk {
 };  // namespace percentile_detail
 
 template <class Space, class Pass>
-void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned count, double* out) {
+void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned count, std::vector<double>& out) {
   const CellWalk<Pass> walk{count, pass, box};
+  out.assign(count, 0.0);
+  // an array reduction into host memory takes a View (Kokkos 5 refuses a raw pointer)
+  const Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> result(out.data(), count);
   if constexpr (is_host_execution_space<Space>())
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), walk, out);
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), walk, result);
   else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, long>(0, box.size()), walk, out);
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, long>(0, box.size()), walk, result);
 }
 
 // The first pass: [mass, cells, lo[NQ], hi[NQ], sums[NS]].
@@ -292,8 +295,8 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
   constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, B = percentile::kBins;
   MassPercentiles<NQ, NS> out;
 
-  std::vector<double> r(RangePass<Eval>::kCount);
-  reduce_cells<Space>("percentile_range", box, RangePass<Eval>{eval}, RangePass<Eval>::kCount, r.data());
+  std::vector<double> r;
+  reduce_cells<Space>("percentile_range", box, RangePass<Eval>{eval}, RangePass<Eval>::kCount, r);
   out.passes = 1;
   out.mass = r[0];
   out.cells = r[1];
@@ -333,8 +336,8 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
       pass.span[n] = br[n].hi - br[n].lo;
       pass.inv_span[n] = std::min(double(B) / pass.span[n], std::numeric_limits<double>::max());
     }
-    std::vector<double> h(HistogramPass<Eval>::kCount);
-    reduce_cells<Space>("percentile_histogram", box, pass, HistogramPass<Eval>::kCount, h.data());
+    std::vector<double> h;
+    reduce_cells<Space>("percentile_histogram", box, pass, HistogramPass<Eval>::kCount, h);
     ++out.passes;
     for (int n = 0; n < NQ; ++n) {
       if (!pass.active[n]) continue;
