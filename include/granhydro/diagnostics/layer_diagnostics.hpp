@@ -14,8 +14,9 @@ namespace granhydro {
 // A cell belongs to the layer, for the volume average of |u_x|, when its volume fraction is at
 // least this. BD11 averages "at all times and all locations" without saying over what volume; the
 // plain box average would be the dilute gas's (most of the 160 sigma box), so the volume average is
-// over the cells the layer fills: nu >= 0.01 is a few sigma outside the dense layer's free surface
-// and far above the floor gas (nu ~ 1e-6 ... 1e-4), and holds > 99% of the mass (docs/output.md).
+// over the cells the layer fills. In BD11's quasi-2D box (Delta = sigma, cycles 1-2) nu >= 0.01
+// takes 7-15 rows, a row or two beyond the dense layer's edges, holding 99.4-99.9% of the mass at
+// every phase, while the gas above sits at the floor (1e-6).
 constexpr double kLayerNu = 0.01;
 
 // The three percentile quantities of a cell, and the sums of the means, in the percentile's first

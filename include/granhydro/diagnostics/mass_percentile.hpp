@@ -14,6 +14,9 @@
 // (the mass sums are in double; their order differs from a sort's only by round-off).
 //
 // Templated on the execution space so that a test runs the same code on every backend built.
+// The histogram is an array reduction of 4 x 64 doubles per quantity (6 KB for three): cheap on
+// host backends, where each thread keeps its own; on a GPU (not yet measured) Kokkos shrinks the
+// blocks to fit it in shared memory, and per-team histograms would be the remedy if it shows.
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -30,7 +33,8 @@ namespace percentile {
 constexpr int kBins = 64;
 // A bracket of at most this many cells is finished on the host: 2 x 512 doubles per quantity to
 // copy, against another pass over every cell for a histogram. On BD11's quasi-2D grid (26880
-// cells) one histogram pass usually gets there; 64^2 x 512 = 2e6 cells need two.
+// cells) one histogram level gets there in four steps of five, two in the rest; cells spread
+// evenly need two levels up to 64^2 x 512 = 2e6 cells.
 constexpr long kGatherCells = 512;
 // Every level leaves out at least the bracket's smallest or largest value, so refinement ends;
 // this only bounds the passes for pathological data (the finish then gathers the whole bracket).
@@ -83,14 +87,16 @@ struct CellWalk {
     cell(k, j, i, v);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type v) const { pass.init(v); }
+  // Kokkos 3 joins volatile arrays, 4 and later plain ones
 #if KOKKOS_VERSION < 40000
-  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+  using join_dst = volatile double*;
+  using join_src = const volatile double*;
 #else
-  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+  using join_dst = double*;
+  using join_src = const double*;
 #endif
-      pass.join(dst, src);
-}
-};  // namespace percentile_detail
+  KOKKOS_INLINE_FUNCTION void join(join_dst dst, join_src src) const { pass.join(dst, src); }
+};
 
 template <class Space, class Pass>
 void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned count, std::vector<double>& out) {
@@ -286,7 +292,7 @@ inline double walk_sorted(std::vector<std::pair<double, double>>& cells, double 
   return cells.empty() ? 0.0 : cells.back().first;  // round-off: the smallest value
 }
 
-}  // namespace granhydro
+}  // namespace percentile_detail
 
 template <class Space, class Eval>
 MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval& eval, const Box& box,
