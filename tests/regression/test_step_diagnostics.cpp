@@ -70,12 +70,14 @@ std::vector<std::string> documented_columns(const std::string& file) {
   return names;
 }
 
-// A quasi-2D box of 24 x 32 cells at Delta = sigma, BD11's drive, three cycles.
-std::string write_config(const std::string& root, const std::string& out, int history_steps) {
+// A quasi-2D box of 24 x 32 cells at Delta = sigma, BD11's drive. (Short: under the debug preset's
+// sanitizers a cycle takes half a minute.)
+std::string write_config(const std::string& root, const std::string& out, int history_steps, double cycles) {
   const std::string path = root + "/q2d.toml";
   std::ofstream(path) << "[grid]\nnx = 24\nny = 1\nnz = 32\nLx = 24\nLy = 1\nLz = 32\n"
-                         "[init]\nperturbation = 0.02\nseed = 5\n[run]\ncycles = 3\n[output]\ndir = \""
-                      << out << "\"\nhistory_steps = " << history_steps << "\ncheckpoint_cycles = 0\n";
+                         "[init]\nperturbation = 0.02\nseed = 5\n[run]\ncycles = "
+                      << cycles << "\n[output]\ndir = \"" << out << "\"\nhistory_steps = " << history_steps
+                      << "\ncheckpoint_cycles = 0\n";
   return path;
 }
 
@@ -89,13 +91,13 @@ struct StepRecord {
 TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
   char tmpl[] = "/tmp/granhydro_stepdiag_XXXXXX";
   const std::string root = mkdtemp(tmpl);
-  const std::string config = write_config(root, root + "/run", 1);
+  const std::string config = write_config(root, root + "/run", 1, 2);
   RunOptions o;
   o.config_path = config;
   o.quiet = true;
   ASSERT_EQ(run_program(o), 0);
   const Table cycles = read_csv(root + "/run/cycles.csv");
-  ASSERT_EQ(cycles.size(), 4u) << "a header and three cycles";
+  ASSERT_EQ(cycles.size(), 3u) << "a header and two cycles";
 
   // the same config, stepped here as the campaign steps it (towards the end time, no events)
   const SimConfig cfg = parse_config_file(config);
@@ -110,7 +112,7 @@ TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
   }
   const std::vector<std::string>& h = cycles[0];
   CycleSummary summary(cfg.output.summary_cycles);
-  for (int c = 0; c < 3; ++c) {
+  for (int c = 0; c < 2; ++c) {
     CycleRow mine;
     mine.cycle = c;
     for (const StepRecord& s : steps) {
@@ -152,7 +154,7 @@ TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
     if (r[0] == "plate_force_max" || r[0] == "takeoff_phase" || r[0] == "landing_phase") continue;  // not collected
     EXPECT_NEAR(number(r[1]), lines[q].mean, 1e-5 * std::fabs(lines[q].mean)) << r[0];
     EXPECT_NEAR(number(r[2]), lines[q].sd, 1e-5 * std::fabs(lines[q].mean)) << r[0];
-    EXPECT_EQ(number(r[3]), 3.0) << r[0];
+    EXPECT_EQ(number(r[3]), 2.0) << r[0];
   }
   // the history rows (every step) hold the same per-step values
   const Table hist = read_csv(root + "/run/history.csv");
@@ -169,7 +171,7 @@ TEST(StepDiagnostics, EveryColumnIsDocumentedAndEveryValueFinite) {
   char tmpl[] = "/tmp/granhydro_stepdiag_cols_XXXXXX";
   const std::string root = mkdtemp(tmpl);
   RunOptions o;
-  o.config_path = write_config(root, root + "/run", 50);
+  o.config_path = write_config(root, root + "/run", 50, 1.5);
   o.quiet = true;
   ASSERT_EQ(run_program(o), 0);
   const struct {
