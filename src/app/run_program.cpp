@@ -26,7 +26,7 @@ extern "C" void on_signal(int s) { g_signal = s; }
 
 // Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
 bool owned_file(const std::string& name) {
-  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "checkpoint.h5" ||
+  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "cycles_summary.csv" || name == "checkpoint.h5" ||
          name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
          (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
 }

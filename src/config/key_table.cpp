@@ -266,6 +266,13 @@ const std::vector<KeyDef>& key_table() {
        "checkpoint and stop after this wall-clock time; 0 = no limit", GH_FIELD(output.wall_limit_s)},
       {"output", "progress_s", gt(0), any(), "s (wall clock)", "a progress line every this many seconds",
        GH_FIELD(output.progress_s)},
+      {"output", "mass_fraction", ge(0), le(1), "-",
+       "BD11's statistic: Ma_max, |dp/dz|_max, |dp/dx|_max are the largest values held by at least this "
+       "fraction of the layer's mass (0: the maximum; 1: the minimum over cells with mass)",
+       GH_FIELD(output.mass_fraction)},
+      {"output", "summary_cycles", ge(0), le(100000), "cycles",
+       "cycles_summary.csv: mean and standard deviation over the last N completed cycles (BD11: 6); 0 = none",
+       GH_FIELD(output.summary_cycles)},
   };
   return t;
 }

@@ -102,11 +102,13 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME_DOUBLE(output.checkpoint_cycles);
   GH_SAME_DOUBLE(output.wall_limit_s);
   GH_SAME_DOUBLE(output.progress_s);
+  GH_SAME_DOUBLE(output.mass_fraction);
+  GH_SAME(output.summary_cycles);
 #undef GH_SAME
 #undef GH_SAME_DOUBLE
   return d;
 }
-constexpr std::size_t kMembers = 70;
+constexpr std::size_t kMembers = 72;
 
 // A valid config in which every member differs from the default, with values that are hard to
 // print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
@@ -173,6 +175,8 @@ SimConfig every_member_changed() {
   c.output.checkpoint_cycles = 0.5;
   c.output.wall_limit_s = 3600.0;
   c.output.progress_s = 0.25;
+  c.output.mass_fraction = 0.1 + 0.2;
+  c.output.summary_cycles = 7;
   return c;
 }
 
@@ -313,7 +317,7 @@ TEST(ConfigParse, CommentsWhitespaceLineEndings) {
   EXPECT_EQ(parse_error("[output]\n'\xC3\xA9\xC3\xA9' = 'x'\ndir = 5\n"),
             "x.toml:2:1: unknown key 'output.\xC3\xA9\xC3\xA9' (keys of [output]: dir, snapshot_phase, "
             "snapshot_from, snapshot_to, snapshot_steps, history_steps, checkpoint_cycles, wall_limit_s, "
-            "progress_s)");
+            "progress_s, mass_fraction, summary_cycles)");
 }
 
 TEST(ConfigParse, StringEscapes) {
