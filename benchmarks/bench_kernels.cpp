@@ -2,8 +2,8 @@
 // --benchmark_filter as usual). A plain copy kernel over the same number of bytes per cell gives
 // the achievable bandwidth, so each kernel's GB/s can be read as a fraction of it.
 // bytes per cell are the minimum traffic (each array element read or written once).
-#include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
+#include <Kokkos_Core.hpp>
 
 #include "granhydro/boundary/walls.hpp"
 #include "granhydro/diagnostics/layer_diagnostics.hpp"
@@ -48,7 +48,8 @@ void BM_Copy(benchmark::State& st) {
   Kokkos::View<double*, ExecSpace::memory_space> a("a", n), b("b", n);
   Kokkos::deep_copy(b, 1.0);
   for (auto _ : st) {
-    Kokkos::parallel_for("copy", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i); });
+    Kokkos::parallel_for(
+        "copy", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i); });
     Kokkos::fence();
   }
   report(st, n, 16.0);

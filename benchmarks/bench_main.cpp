@@ -1,6 +1,6 @@
 // Benchmark main bracketed by Kokkos initialize/finalize. Run: build/openmp/benchmarks/granhydro_bench
-#include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
+#include <Kokkos_Core.hpp>
 
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);

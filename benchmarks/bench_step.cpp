@@ -11,8 +11,8 @@
 // `s_<group>` the seconds per step of each group of the kernel table that `granhydro run` prints.
 // BM_<kernel>/<grid> (with --kernels=1): one kernel per iteration, counters `cells` (cells/s) and
 // `bytes` (the minimum traffic, as in bench_kernels.cpp) for its fraction of the copy bandwidth.
-#include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
+#include <Kokkos_Core.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "granhydro/driver/simulation.hpp"
 #include "granhydro/config/config_file.hpp"
+#include "granhydro/driver/simulation.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"
@@ -64,33 +64,41 @@ void report(benchmark::State& st, long cells, double bytes_per_cell) {
 
 FluxParams flux_params(const Simulation& s) {
   const SimConfig& c = s.config();
-  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, c.walls, !c.grid.periodic_z,
-                    s.plate().g_eff(s.time())};
+  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann,
+                    c.walls,    !c.grid.periodic_z, s.plate().g_eff(s.time())};
 }
 
 void register_grid(GridCase* gc, long steps, bool kernels) {
   const std::string& g = gc->name;
-  benchmark::RegisterBenchmark(("BM_Step/" + g).c_str(), [gc](benchmark::State& st) {
-    Simulation& s = gc->get();
-    s.kernel_times().clear();
-    for (auto _ : st) s.step();
-    report(st, s.grid().cells(), 0.0);
-    for (const auto& kv : s.kernel_times().seconds())
-      st.counters["s_" + kv.first] = benchmark::Counter(kv.second / double(st.iterations()));
-    st.SetLabel(std::to_string(s.grid().cells()) + " cells");
-  })->Iterations(steps)->UseRealTime()->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("BM_Step/" + g).c_str(),
+                               [gc](benchmark::State& st) {
+                                 Simulation& s = gc->get();
+                                 s.kernel_times().clear();
+                                 for (auto _ : st) s.step();
+                                 report(st, s.grid().cells(), 0.0);
+                                 for (const auto& kv : s.kernel_times().seconds())
+                                   st.counters["s_" + kv.first] =
+                                       benchmark::Counter(kv.second / double(st.iterations()));
+                                 st.SetLabel(std::to_string(s.grid().cells()) + " cells");
+                               })
+      ->Iterations(steps)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
   if (!kernels) return;
 
   // The kernels, with the bytes-per-cell model of bench_kernels.cpp (each element once).
   auto kernel = [gc, &g](const char* name, double bytes_per_cell, auto body) {
-    benchmark::RegisterBenchmark((std::string(name) + "/" + g).c_str(), [gc, bytes_per_cell, body](benchmark::State& st) {
-      Simulation& s = gc->get();
-      for (auto _ : st) {
-        body(s);
-        Kokkos::fence();
-      }
-      report(st, s.grid().cells(), bytes_per_cell);
-    })->UseRealTime()->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((std::string(name) + "/" + g).c_str(),
+                                 [gc, bytes_per_cell, body](benchmark::State& st) {
+                                   Simulation& s = gc->get();
+                                   for (auto _ : st) {
+                                     body(s);
+                                     Kokkos::fence();
+                                   }
+                                   report(st, s.grid().cells(), bytes_per_cell);
+                                 })
+        ->UseRealTime()
+        ->Unit(benchmark::kMicrosecond);
   };
   kernel("BM_Primitives", 8.0 * (int(kNCons) + int(kNPrim)),
          [](Simulation& s) { compute_primitives(s.fields(), s.config().granular, s.config().floors); });
@@ -106,9 +114,8 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
     // a zero-length step: the same work, and the state does not change between iterations
     update_stage(s.fields(), StageParams{0.0, 0.5, 0.5, s.plate().g_eff(s.time()), true});
   });
-  kernel("BM_StepLimits", 8.0 * 8, [](Simulation& s) {
-    benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true));
-  });
+  kernel("BM_StepLimits", 8.0 * 8,
+         [](Simulation& s) { benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true)); });
 }
 
 bool take(const std::string& arg, const char* key, std::string& value) {
@@ -119,8 +126,10 @@ bool take(const std::string& arg, const char* key, std::string& value) {
 }
 
 int usage(const std::string& msg) {
-  std::fprintf(stderr, "granhydro_step_bench: %s\n  usage: granhydro_step_bench [--config=FILE] "
-               "[--grid=NXxNYxNZ,...] [--steps=N] [--warmup=N] [--kernels=0|1] [benchmark flags]\n", msg.c_str());
+  std::fprintf(stderr,
+               "granhydro_step_bench: %s\n  usage: granhydro_step_bench [--config=FILE] "
+               "[--grid=NXxNYxNZ,...] [--steps=N] [--warmup=N] [--kernels=0|1] [benchmark flags]\n",
+               msg.c_str());
   return 2;
 }
 
@@ -134,12 +143,18 @@ int main(int argc, char** argv) {
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (take(a, "config", v)) config = v;
-    else if (take(a, "grid", v)) grids = v;
-    else if (take(a, "steps", v)) steps = std::atol(v.c_str());
-    else if (take(a, "warmup", v)) warmup = std::atol(v.c_str());
-    else if (take(a, "kernels", v)) kernels = v != "0";
-    else rest.push_back(argv[i]);
+    if (take(a, "config", v))
+      config = v;
+    else if (take(a, "grid", v))
+      grids = v;
+    else if (take(a, "steps", v))
+      steps = std::atol(v.c_str());
+    else if (take(a, "warmup", v))
+      warmup = std::atol(v.c_str());
+    else if (take(a, "kernels", v))
+      kernels = v != "0";
+    else
+      rest.push_back(argv[i]);
   }
   if (steps < 1 || warmup < 0) return usage("--steps must be >= 1 and --warmup >= 0");
   int bargc = int(rest.size());

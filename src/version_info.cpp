@@ -33,8 +33,8 @@ std::string kokkos_backends() {
 }
 
 std::string version_string() {
-  return std::string("granhydro ") + GRANHYDRO_VERSION + " (commit " + GRANHYDRO_GIT_COMMIT +
-         ") Kokkos " + kokkos_version() + " [" + kokkos_backends() + "]";
+  return std::string("granhydro ") + GRANHYDRO_VERSION + " (commit " + GRANHYDRO_GIT_COMMIT + ") Kokkos " +
+         kokkos_version() + " [" + kokkos_backends() + "]";
 }
 
 }  // namespace granhydro

@@ -26,8 +26,8 @@ extern "C" void on_signal(int s) { g_signal = s; }
 
 // Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
 bool owned_file(const std::string& name) {
-  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "cycles_summary.csv" || name == "checkpoint.h5" ||
-         name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
+  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "cycles_summary.csv" ||
+         name == "checkpoint.h5" || name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
          (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
 }
 
@@ -44,7 +44,8 @@ void check_restart_overrides(const std::vector<std::string>& overrides, const st
     if (name.find('.') == std::string::npos || section == "run" || section == "output") continue;
     throw ConfigError("--set " + o + ": " + name + " cannot change on a restart: a restart continues " + checkpoint +
                       " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
-                      "change); start a new run from its config.toml to change " + name);
+                      "change); start a new run from its config.toml to change " +
+                      name);
   }
 }
 
@@ -85,15 +86,14 @@ int run_program(const RunOptions& opt) {
   const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
   if (!own_folder && fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec))
-      return report_error(1, "cannot create output folder " + dir + ": output.dir = \"" + dir +
-                         "\" exists and is not a folder");
+      return report_error(
+          1, "cannot create output folder " + dir + ": output.dir = \"" + dir + "\" exists and is not a folder");
     bool empty = fs::is_empty(dir, ec);
     if (!empty && !opt.overwrite)
-      return report_error(2, "output folder " + dir + " exists and is not empty" +
-                         (restart ? " and is not the checkpoint's (" + folder_of(opt.restart_path).string() + ")"
-                                  : "") +
-                         ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" +
-                         dir + "-2\")");
+      return report_error(
+          2, "output folder " + dir + " exists and is not empty" +
+                 (restart ? " and is not the checkpoint's (" + folder_of(opt.restart_path).string() + ")" : "") +
+                 ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" + dir + "-2\")");
     if (!empty)
       for (const auto& e : fs::directory_iterator(dir, ec))
         if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
@@ -110,7 +110,8 @@ int run_program(const RunOptions& opt) {
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
   g_signal = 0;

@@ -7,22 +7,28 @@ namespace {
 // other two directions (so corners are right once all directions are done in order x, y, z).
 struct PeriodicWrap {
   Array4 a;
-  int dir, n, gh;       // direction, interior cells along it, ghost width
-  int e0, e1;           // extents of the two other (array) directions
+  int dir, n, gh;  // direction, interior cells along it, ghost width
+  int e0, e1;      // extents of the two other (array) directions
   int nvar;
 
   KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
     // idx runs over var x other0 x other1 x (2 gh) ghost positions
     long r = idx;
-    const int gpos = int(r % (2 * gh)); r /= 2 * gh;
-    const int o1 = int(r % e1); r /= e1;
-    const int o0 = int(r % e0); r /= e0;
+    const int gpos = int(r % (2 * gh));
+    r /= 2 * gh;
+    const int o1 = int(r % e1);
+    r /= e1;
+    const int o0 = int(r % e0);
+    r /= e0;
     const int v = int(r);
     const int c = gpos < gh ? gpos : n + gpos;  // ghost index along dir: [0, gh) or [n+gh, n+2gh)
-    const int s = gpos < gh ? c + n : c - n;     // its periodic image in the interior
-    if (dir == 0) a(v, o0, o1, c) = a(v, o0, o1, s);
-    else if (dir == 1) a(v, o0, c, o1) = a(v, o0, s, o1);
-    else a(v, c, o0, o1) = a(v, s, o0, o1);
+    const int s = gpos < gh ? c + n : c - n;    // its periodic image in the interior
+    if (dir == 0)
+      a(v, o0, o1, c) = a(v, o0, o1, s);
+    else if (dir == 1)
+      a(v, o0, c, o1) = a(v, o0, s, o1);
+    else
+      a(v, c, o0, o1) = a(v, s, o0, o1);
   }
 };
 
@@ -36,9 +42,16 @@ void PeriodicHalo::exchange(const Array4& a) const {
   for (int dir = 0; dir < 3; ++dir) {
     if (ghosts[dir] == 0 || (dir == 2 && !periodic_z_)) continue;
     int e0, e1;  // the other two array extents, slowest first
-    if (dir == 0) { e0 = NZ; e1 = NY; }
-    else if (dir == 1) { e0 = NZ; e1 = NX; }
-    else { e0 = NY; e1 = NX; }
+    if (dir == 0) {
+      e0 = NZ;
+      e1 = NY;
+    } else if (dir == 1) {
+      e0 = NZ;
+      e1 = NX;
+    } else {
+      e0 = NY;
+      e1 = NX;
+    }
     PeriodicWrap k{a, dir, dims[dir], ghosts[dir], e0, e1, nvar};
     const char* names[3] = {"halo_x", "halo_y", "halo_z"};
     Kokkos::parallel_for(names[dir], Policy(0, long(nvar) * e0 * e1 * 2 * ghosts[dir]), k);

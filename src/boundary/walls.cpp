@@ -11,9 +11,12 @@ struct MirrorWalls {
 
   KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
     long r = idx;
-    const int i = int(r % NX); r /= NX;
-    const int j = int(r % NY); r /= NY;
-    const int layer = int(r % gz); r /= gz;
+    const int i = int(r % NX);
+    r /= NX;
+    const int j = int(r % NY);
+    r /= NY;
+    const int layer = int(r % gz);
+    r /= gz;
     const bool top = r > 0;
     // ghost index and its mirror image across the wall face
     const int kg = top ? gz + nz + layer : gz - 1 - layer;
@@ -34,8 +37,8 @@ struct MirrorWalls {
 
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff) {
   if (grid.gz == 0) return;
-  MirrorWalls k{W, grid.nz, grid.gz, grid.NY(), grid.NX(), walls.slip == WallSlip::no_slip ? -1.0 : 1.0,
-                g_eff * grid.dz};
+  MirrorWalls k{
+      W, grid.nz, grid.gz, grid.NY(), grid.NX(), walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * grid.dz};
   Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * grid.NY() * grid.NX()), k);
 }
 

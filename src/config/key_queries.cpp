@@ -11,12 +11,11 @@ std::string full_name(const KeyDef& d) { return std::string(d.section) + "." + d
 
 Type type_of(const KeyDef& d) {
   static const SimConfig defaults{};
-  return std::visit(
-      Overloaded{[](int*) { return Type::integer; }, [](long*) { return Type::integer; },
-                 [](std::uint64_t*) { return Type::integer; }, [](double*) { return Type::real; },
-                 [](bool*) { return Type::boolean; }, [](std::string*) { return Type::string; },
-                 [](const ChoiceRef&) { return Type::choice; }},
-      field_of(d, defaults));
+  return std::visit(Overloaded{[](int*) { return Type::integer; }, [](long*) { return Type::integer; },
+                               [](std::uint64_t*) { return Type::integer; }, [](double*) { return Type::real; },
+                               [](bool*) { return Type::boolean; }, [](std::string*) { return Type::string; },
+                               [](const ChoiceRef&) { return Type::choice; }},
+                    field_of(d, defaults));
 }
 
 const Choices* choices_of(const KeyDef& d) {
@@ -27,10 +26,10 @@ const Choices* choices_of(const KeyDef& d) {
 }
 
 double number_of(const KeyDef& d, const SimConfig& c) {
-  return std::visit(Overloaded{[](int* p) { return double(*p); }, [](long* p) { return double(*p); },
-                               [](std::uint64_t* p) { return double(*p); }, [](double* p) { return *p; },
-                               [](auto) { return 0.0; }},
-                    field_of(d, c));
+  return std::visit(
+      Overloaded{[](int* p) { return double(*p); }, [](long* p) { return double(*p); },
+                 [](std::uint64_t* p) { return double(*p); }, [](double* p) { return *p; }, [](auto) { return 0.0; }},
+      field_of(d, c));
 }
 
 const SectionDef* find_section(std::string_view name) {

@@ -32,18 +32,18 @@ const Choices& choices_for(WallSlip) {
   return c;
 }
 const Choices& choices_for(WallThermal) {
-  static const Choices c{{"adiabatic", int(WallThermal::adiabatic)},
-                         {"inelastic", int(WallThermal::inelastic)}};
+  static const Choices c{{"adiabatic", int(WallThermal::adiabatic)}, {"inelastic", int(WallThermal::inelastic)}};
   return c;
 }
 const Choices& choices_for(InitProfile) {
-  static const Choices c{{"hydrostatic", int(InitProfile::hydrostatic)},
-                         {"uniform", int(InitProfile::uniform)}};
+  static const Choices c{{"hydrostatic", int(InitProfile::hydrostatic)}, {"uniform", int(InitProfile::uniform)}};
   return c;
 }
 const Choices& choices_for(ProblemKind) {
-  static const Choices c{{"shaken_layer", int(ProblemKind::shaken_layer)}, {"riemann", int(ProblemKind::riemann)},
-                         {"uniform", int(ProblemKind::uniform)}, {"sound_wave", int(ProblemKind::sound_wave)},
+  static const Choices c{{"shaken_layer", int(ProblemKind::shaken_layer)},
+                         {"riemann", int(ProblemKind::riemann)},
+                         {"uniform", int(ProblemKind::uniform)},
+                         {"sound_wave", int(ProblemKind::sound_wave)},
                          {"shear_wave", int(ProblemKind::shear_wave)}};
   return c;
 }
@@ -60,8 +60,7 @@ FieldRef to_ref(bool& x) { return &x; }
 FieldRef to_ref(std::string& x) { return &x; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 FieldRef to_ref(E& e) {
-  return ChoiceRef{&e, &choices_for(E{}),
-                   [](const void* p) { return static_cast<int>(*static_cast<const E*>(p)); },
+  return ChoiceRef{&e, &choices_for(E{}), [](const void* p) { return static_cast<int>(*static_cast<const E*>(p)); },
                    [](void* p, int v) { *static_cast<E*>(p) = static_cast<E>(v); }};
 }
 
@@ -101,16 +100,14 @@ const std::vector<KeyDef>& key_table() {
   static const std::vector<KeyDef> t{
       // [grid]
       {"grid", "nx", ge(1), le(100000), "cells", "interior cells along x", GH_FIELD(grid.nx)},
-      {"grid", "ny", ge(1), le(100000), "cells",
-       "interior cells along y; 1 is quasi-2D (nx = ny = 1: a column)", GH_FIELD(grid.ny)},
+      {"grid", "ny", ge(1), le(100000), "cells", "interior cells along y; 1 is quasi-2D (nx = ny = 1: a column)",
+       GH_FIELD(grid.ny)},
       {"grid", "nz", ge(1), le(100000), "cells", "interior cells along z", GH_FIELD(grid.nz)},
       {"grid", "Lx", gt(0), any(), "sigma", "box length along x", GH_FIELD(grid.Lx)},
       {"grid", "Ly", gt(0), any(), "sigma", "box length along y", GH_FIELD(grid.Ly)},
-      {"grid", "Lz", gt(0), any(), "sigma", "box height: the ceiling's height above the plate",
-       GH_FIELD(grid.Lz)},
+      {"grid", "Lz", gt(0), any(), "sigma", "box height: the ceiling's height above the plate", GH_FIELD(grid.Lz)},
       {"grid", "periodic_z", any(), any(), "-",
-       "true: periodic in z too, no walls at all (verification in periodic boxes)",
-       GH_FIELD(grid.periodic_z)},
+       "true: periodic in z too, no walls at all (verification in periodic boxes)", GH_FIELD(grid.periodic_z)},
       // [granular]
       {"granular", "e", gt(0), le(1), "-", "normal restitution coefficient of grain-grain collisions",
        GH_FIELD(granular.e)},
@@ -122,45 +119,41 @@ const std::vector<KeyDef>& key_table() {
       {"granular", "sigma", gt(0), any(), "length", "grain diameter (1: lengths are in grain diameters)",
        GH_FIELD(granular.sigma)},
       {"granular", "ell_max", ge(0), any(), "sigma",
-       "Knudsen limiter: mu, lambda, kappa are scaled by min(1, ell_max/ell); 0 = off",
-       GH_FIELD(granular.ell_max)},
+       "Knudsen limiter: mu, lambda, kappa are scaled by min(1, ell_max/ell); 0 = off", GH_FIELD(granular.ell_max)},
       // [drive]
       {"drive", "Gamma", ge(0), any(), "-", "peak plate acceleration / g", GH_FIELD(drive.Gamma)},
-      {"drive", "fstar", gt(0), any(), "-", "dimensionless drive frequency f* = f sqrt(H/g)",
-       GH_FIELD(drive.fstar)},
-      {"drive", "H", gt(0), any(), "sigma",
-       "layer depth N sigma^3/(Lx Ly): the grains per area are H/sigma^3", GH_FIELD(drive.H)},
-      {"drive", "g", ge(0), any(), "sigma/t0^2",
-       "gravity; 0 switches gravity and the drive off (verification)", GH_FIELD(drive.g)},
+      {"drive", "fstar", gt(0), any(), "-", "dimensionless drive frequency f* = f sqrt(H/g)", GH_FIELD(drive.fstar)},
+      {"drive", "H", gt(0), any(), "sigma", "layer depth N sigma^3/(Lx Ly): the grains per area are H/sigma^3",
+       GH_FIELD(drive.H)},
+      {"drive", "g", ge(0), any(), "sigma/t0^2", "gravity; 0 switches gravity and the drive off (verification)",
+       GH_FIELD(drive.g)},
       // [walls]
       {"walls", "slip", any(), any(), "-", "tangential velocity condition at the plate and the ceiling",
        GH_FIELD(walls.slip)},
       {"walls", "thermal", any(), any(), "-",
-       "adiabatic: dT/dz = 0 at the walls; inelastic: the inelastic-wall energy sink",
-       GH_FIELD(walls.thermal)},
+       "adiabatic: dT/dz = 0 at the walls; inelastic: the inelastic-wall energy sink", GH_FIELD(walls.thermal)},
       {"walls", "e_wall", ge(0), le(1), "-", "wall restitution coefficient of the inelastic sink",
        GH_FIELD(walls.e_wall)},
       // [floors]
       {"floors", "nu_floor", gt(0), lt(0.1), "-",
        "positivity floor on the volume fraction (hits are counted, the added mass reported)",
        GH_FIELD(floors.nu_floor)},
-      {"floors", "T_floor", gt(0), any(), "M g sigma",
-       "positivity floor on the temperature (hits are counted)", GH_FIELD(floors.T_floor)},
+      {"floors", "T_floor", gt(0), any(), "M g sigma", "positivity floor on the temperature (hits are counted)",
+       GH_FIELD(floors.T_floor)},
       // [numerics]
-      {"numerics", "integrator", any(), any(), "-",
-       "euler: forward Euler (BD11's first order); rk2: SSP-RK2 (Heun)", GH_FIELD(numerics.integrator)},
+      {"numerics", "integrator", any(), any(), "-", "euler: forward Euler (BD11's first order); rk2: SSP-RK2 (Heun)",
+       GH_FIELD(numerics.integrator)},
       {"numerics", "limiter", any(), any(), "-", "slope limiter of the MUSCL reconstruction",
        GH_FIELD(numerics.limiter)},
       {"numerics", "riemann", any(), any(), "-", "approximate Riemann flux of the inviscid part",
        GH_FIELD(numerics.riemann)},
-      {"numerics", "transport", any(), any(), "-",
-       "viscous stress and heat flux on/off (off: inviscid Euler)", GH_FIELD(numerics.transport)},
+      {"numerics", "transport", any(), any(), "-", "viscous stress and heat flux on/off (off: inviscid Euler)",
+       GH_FIELD(numerics.transport)},
       {"numerics", "collisional_loss", any(), any(), "-", "the collisional energy sink gamma on/off",
        GH_FIELD(numerics.collisional_loss)},
-      {"numerics", "cfl", gt(0), le(1), "-", "safety factor C on the acoustic time-step limit",
-       GH_FIELD(numerics.cfl)},
-      {"numerics", "cfl_diffusive", gt(0), le(1), "-",
-       "safety factor on the viscous, thermal and cooling limits", GH_FIELD(numerics.cfl_diffusive)},
+      {"numerics", "cfl", gt(0), le(1), "-", "safety factor C on the acoustic time-step limit", GH_FIELD(numerics.cfl)},
+      {"numerics", "cfl_diffusive", gt(0), le(1), "-", "safety factor on the viscous, thermal and cooling limits",
+       GH_FIELD(numerics.cfl_diffusive)},
       {"numerics", "parabolic", any(), any(), "-",
        "explicit: stress and heat flux in every stage, dt within their explicit limits; rkl2: RKL2 "
        "super-time-stepping of them (Strang split) and the exact local collisional cooling, so only "
@@ -171,8 +164,7 @@ const std::vector<KeyDef>& key_table() {
        GH_FIELD(numerics.sts_max_stages)},
       {"numerics", "dt_growth", ge(1), le(10), "-", "dt grows by at most this factor per step",
        GH_FIELD(numerics.dt_growth)},
-      {"numerics", "dt_min", gt(0), any(), "t0", "the run aborts when dt falls below this",
-       GH_FIELD(numerics.dt_min)},
+      {"numerics", "dt_min", gt(0), any(), "t0", "the run aborts when dt falls below this", GH_FIELD(numerics.dt_min)},
       // dt_max > dt_min > 0 implies dt_max > 0.
       {"numerics", "dt_max", gt_key("numerics.dt_min"), any(), "t0", "dt never exceeds this",
        GH_FIELD(numerics.dt_max)},
@@ -186,8 +178,8 @@ const std::vector<KeyDef>& key_table() {
       {"init", "perturbation", ge(0), le(0.5), "-", "relative size of the seeded random perturbation of n",
        GH_FIELD(init.perturbation)},
       // The upper end of seed is TOML's: integers are signed 64-bit.
-      {"init", "seed", ge(0), any(), "-",
-       "random seed: the same seed gives the same perturbation on every backend", GH_FIELD(init.seed)},
+      {"init", "seed", ge(0), any(), "-", "random seed: the same seed gives the same perturbation on every backend",
+       GH_FIELD(init.seed)},
       // [problem] (the checks against the grid: config/problem_checks.cpp)
       {"problem", "name", any(), any(), "-",
        "shaken_layer: the [init] layer; riemann: the left and right states either side of position; "
@@ -244,13 +236,12 @@ const std::vector<KeyDef>& key_table() {
       {"run", "cycles", ge(0), any(), "cycles", "plate cycles to run (when drive.g > 0 and drive.Gamma > 0)",
        GH_FIELD(run.cycles)},
       {"run", "t_end", ge(0), any(), "t0", "or a time to run to; used when > 0", GH_FIELD(run.t_end)},
-      {"run", "max_steps", ge(0), any(), "steps", "stop after this many steps; 0 = no limit",
-       GH_FIELD(run.max_steps)},
+      {"run", "max_steps", ge(0), any(), "steps", "stop after this many steps; 0 = no limit", GH_FIELD(run.max_steps)},
       // [output]
       {"output", "dir", any(), any(), "path", "output folder; never overwritten without --overwrite",
        GH_FIELD(output.dir)},
-      {"output", "snapshot_phase", ge(0), le(1), "cycles",
-       "a snapshot every this fraction of a cycle; 0 = none", GH_FIELD(output.snapshot_phase)},
+      {"output", "snapshot_phase", ge(0), le(1), "cycles", "a snapshot every this fraction of a cycle; 0 = none",
+       GH_FIELD(output.snapshot_phase)},
       {"output", "snapshot_from", ge(0), any(), "cycles",
        "phase snapshots only during cycles [snapshot_from, snapshot_to)", GH_FIELD(output.snapshot_from)},
       // snapshot_to > snapshot_from >= 0 implies snapshot_to > 0.

@@ -84,8 +84,8 @@ void check_problem(const SimConfig& c, const KeyLocator& where) {
   if (p.modes > most)
     fail("problem.modes", a.n_key,
          "problem.modes = " + std::to_string(p.modes) + " is out of range: a wavelength needs at least " +
-             std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) + " for " +
-             a.n_key + " = " + std::to_string(a.cells));
+             std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) + " for " + a.n_key +
+             " = " + std::to_string(a.cells));
 }
 
 }  // namespace granhydro

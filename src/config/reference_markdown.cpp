@@ -105,9 +105,8 @@ std::string config_reference_markdown() {
     md += "|---|---|---|---|---|---|\n";
     for (const KeyDef& d : key_table()) {
       if (std::string_view(d.section) != s.name) continue;
-      md += "| `" + std::string(d.key) + "` | " + type_words(type_of(d)) + " | `" +
-            cell(format_value(d, defaults)) + "` | " + cell(allowed_words(d)) + " | " + cell(d.units) +
-            " | " + cell(d.meaning) + " |\n";
+      md += "| `" + std::string(d.key) + "` | " + type_words(type_of(d)) + " | `" + cell(format_value(d, defaults)) +
+            "` | " + cell(allowed_words(d)) + " | " + cell(d.units) + " | " + cell(d.meaning) + " |\n";
     }
   }
   return md;

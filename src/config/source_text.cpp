@@ -96,8 +96,7 @@ void check_utf8_text(const SourceText& text, const std::string& name) {
       const std::size_t len = utf8_length(line, p);
       char what[64];
       if ((u < 0x20 && u != '\t') || u == 0x7f) {
-        std::snprintf(what, sizeof what, "%s (byte 0x%02X)", u == 0 ? "NUL character" : "control character",
-                      u);
+        std::snprintf(what, sizeof what, "%s (byte 0x%02X)", u == 0 ? "NUL character" : "control character", u);
       } else if (len == 0) {
         std::snprintf(what, sizeof what, "byte 0x%02X is not valid UTF-8", u);
       } else {
@@ -105,8 +104,7 @@ void check_utf8_text(const SourceText& text, const std::string& name) {
         continue;
       }
       fail(name + ":" + std::to_string(n) + ":" + std::to_string(column),
-           std::string(what) +
-               ": a config file must be UTF-8 text (is this a binary file?); the line reads '" +
+           std::string(what) + ": a config file must be UTF-8 text (is this a binary file?); the line reads '" +
                escaped(line) + "'");
     }
   }

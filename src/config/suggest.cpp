@@ -73,12 +73,11 @@ std::string nested_table_message(std::string_view section, std::string_view tabl
     const std::string dotted = std::string(table) + "." + child;
     const std::string hint = closest(dotted, keys_of(section));
     if (!hint.empty())
-      return name + "." + child +
-             ": tables nested deeper than section.key are not supported (did you mean '" +
+      return name + "." + child + ": tables nested deeper than section.key are not supported (did you mean '" +
              std::string(section) + "." + hint + "'?)";
   }
-  return name + ": tables nested deeper than section.key are not supported (keys of [" +
-         std::string(section) + "]: " + join(keys_of(section)) + ")";
+  return name + ": tables nested deeper than section.key are not supported (keys of [" + std::string(section) +
+         "]: " + join(keys_of(section)) + ")";
 }
 
 }  // namespace granhydro::config

@@ -10,8 +10,7 @@ namespace {
 
 bool is_space(char ch) { return ch == ' ' || ch == '\t'; }
 bool is_bare_key_char(char ch) {
-  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
-         ch == '-';
+  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
 }
 
 std::string_view trim(std::string_view s) {
@@ -94,8 +93,7 @@ std::string toml_reason(std::string_view description) {
 }
 
 bool is_bare_word(std::string_view text) {
-  if (text.empty() ||
-      !((text[0] >= 'a' && text[0] <= 'z') || (text[0] >= 'A' && text[0] <= 'Z') || text[0] == '_'))
+  if (text.empty() || !((text[0] >= 'a' && text[0] <= 'z') || (text[0] >= 'A' && text[0] <= 'Z') || text[0] == '_'))
     return false;
   for (const char ch : text)
     if (!is_bare_key_char(ch)) return false;

@@ -102,14 +102,12 @@ class Scanner {
   // line-ending backslash every character up to the next line's first, for whitespace.
   void after_backslash() {
     std::size_t q = p_;
-    while (q < text_.size() && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\r' || text_[q] == '\n'))
-      ++q;
+    while (q < text_.size() && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\r' || text_[q] == '\n')) ++q;
     if (q < text_.size() && !is_ascii(text_[q])) {
       while (p_ < q) step();
-      refuse(
-          "non-ASCII character '" + character() +
-          "' right after a backslash in a multi-line string, which toml++ 3.3 cannot read safely; write it "
-          "as an escape (\\u....) or put an ASCII character before it");
+      refuse("non-ASCII character '" + character() +
+             "' right after a backslash in a multi-line string, which toml++ 3.3 cannot read safely; write it "
+             "as an escape (\\u....) or put an ASCII character before it");
     }
   }
 

@@ -82,8 +82,7 @@ class Walk {
         top_level_value(k, n);
       }
     }
-    std::stable_sort(items_.begin(), items_.end(),
-                     [](const Item& a, const Item& b) { return before(a.at, b.at); });
+    std::stable_sort(items_.begin(), items_.end(), [](const Item& a, const Item& b) { return before(a.at, b.at); });
   }
   const std::vector<Item>& items() const { return items_; }
 
@@ -115,11 +114,9 @@ class Walk {
   void top_level_value(const toml::key& k, const toml::node& n) {
     const std::string name(k.str());
     const toml::array* a = n.as_array();
-    if (a && a->is_array_of_tables())
-      return problem(k, "arrays of tables are not supported: [[" + name + "]]");
+    if (a && a->is_array_of_tables()) return problem(k, "arrays of tables are not supported: [[" + name + "]]");
     if (find_section(name))
-      return problem(k,
-                     "'" + name + "' is a section, not a key: write its keys under a [" + name + "] header");
+      return problem(k, "'" + name + "' is a section, not a key: write its keys under a [" + name + "] header");
     std::string home;
     for (const KeyDef& d : key_table())
       if (name == d.key) home = std::string(" (it belongs in [") + d.section + "])";
@@ -136,8 +133,7 @@ std::string place(const std::string& name, const toml::source_position& p) {
 // The value as written in the file, from toml++'s record of where it begins and ends.
 std::string raw_text(const SourceText& src, const toml::node& n, const Value& v) {
   const toml::source_region& r = n.source();
-  const std::string_view text =
-      src.between(int(r.begin.line), int(r.begin.column), int(r.end.line), int(r.end.column));
+  const std::string_view text = src.between(int(r.begin.line), int(r.begin.column), int(r.end.line), int(r.end.column));
   return text.empty() ? written_as(v) : one_line(text);
 }
 

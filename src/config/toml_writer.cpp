@@ -12,8 +12,7 @@ std::string to_toml(const SimConfig& c) {
   for (const config::SectionDef& s : config::sections()) {
     out += std::string("\n[") + s.name + "]\n";
     for (const config::KeyDef& d : config::key_table())
-      if (std::string_view(d.section) == s.name)
-        out += std::string(d.key) + " = " + config::format_value(d, c) + "\n";
+      if (std::string_view(d.section) == s.name) out += std::string(d.key) + " = " + config::format_value(d, c) + "\n";
   }
   return out;
 }

@@ -23,8 +23,7 @@ bool satisfies(const Bound& b, bool lower, double x, double bound) {
 
 // x against the numeric ends of d's range (not the ends set by other keys).
 bool in_numeric_range(const KeyDef& d, double x) {
-  return (d.lo.other || satisfies(d.lo, true, x, d.lo.value)) &&
-         (d.hi.other || satisfies(d.hi, false, x, d.hi.value));
+  return (d.lo.other || satisfies(d.lo, true, x, d.lo.value)) && (d.hi.other || satisfies(d.hi, false, x, d.hi.value));
 }
 
 const SetAt* setting_of(const KeyDef& d, const SetMap* set) {
@@ -44,8 +43,7 @@ std::string shown(const KeyDef& d, const SimConfig& c, const SetMap* set) {
 void check_own(const KeyDef& d, const SimConfig& c, const std::string& head, const std::string& where) {
   std::visit(Overloaded{[&](std::uint64_t* p) {
                           if (*p > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
-                            fail(where,
-                                 head + " is out of range: " + must_be(d) + " (and a 64-bit signed integer)");
+                            fail(where, head + " is out of range: " + must_be(d) + " (and a 64-bit signed integer)");
                         },
                         [&](std::string* p) {
                           if (p->empty()) fail(where, head + ": " + must_be(d));
@@ -75,9 +73,8 @@ void check_against_other(const KeyDef& d, const Bound& b, bool lower, const SimC
     mine_note = mine ? "" : " (default)";
     their_note = theirs ? (theirs == blamed ? "" : " (" + theirs->where + ")") : " (default)";
   }
-  fail(blamed ? blamed->where : "", full_name(d) + " = " + shown(d, c, set) + mine_note +
-                                        " is out of range: " + must_be(d) + "; " + b.other + " = " +
-                                        shown(*other, c, set) + their_note);
+  fail(blamed ? blamed->where : "", full_name(d) + " = " + shown(d, c, set) + mine_note + " is out of range: " +
+                                        must_be(d) + "; " + b.other + " = " + shown(*other, c, set) + their_note);
 }
 
 // The run must end: after run.cycles of a driven plate, at run.t_end, or after run.max_steps.
@@ -89,8 +86,7 @@ void check_has_an_end(const SimConfig& c, const SetMap* set) {
   const bool has_end_time = c.run.t_end > 0;
   std::string where;
   int latest = 0;
-  for (const char* name :
-       {"run.cycles", "run.t_end", "run.max_steps", "drive.g", "drive.fstar", "drive.Gamma"}) {
+  for (const char* name : {"run.cycles", "run.t_end", "run.max_steps", "drive.g", "drive.fstar", "drive.Gamma"}) {
     const SetAt* s = setting_of(*find_key(name), set);
     if (s && s->order > latest) {
       latest = s->order;

@@ -58,8 +58,7 @@ std::string toml_string(const std::string& s) {
 std::string format_value(const KeyDef& d, const SimConfig& c) {
   return std::visit(
       Overloaded{[](int* p) { return std::to_string(*p); }, [](long* p) { return std::to_string(*p); },
-                 [](std::uint64_t* p) { return std::to_string(*p); },
-                 [](double* p) { return toml_double(*p); },
+                 [](std::uint64_t* p) { return std::to_string(*p); }, [](double* p) { return toml_double(*p); },
                  [](bool* p) { return std::string(*p ? "true" : "false"); },
                  [](std::string* p) { return toml_string(*p); },
                  [](const ChoiceRef& r) {

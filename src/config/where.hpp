@@ -20,9 +20,7 @@ using SetMap = std::map<const KeyDef*, SetAt>;
 struct Settings {
   SetMap at;
   int last = 0;
-  void record(const KeyDef& d, const std::string& where, const std::string& raw) {
-    at[&d] = SetAt{where, raw, ++last};
-  }
+  void record(const KeyDef& d, const std::string& where, const std::string& raw) { at[&d] = SetAt{where, raw, ++last}; }
 };
 
 // "where: message", or the message alone when there is no place (a config built in code).

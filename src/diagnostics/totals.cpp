@@ -12,8 +12,8 @@ namespace {
 struct SumTotals {
   Array4 U;
   Box box;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m, double& px, double& py, double& pz,
-                                         double& e, double& ek) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m, double& px, double& py, double& pz, double& e,
+                                         double& ek) const {
     int k, j, i;
     box.index(id, k, j, i);
     const double n = U(IDN, k, j, i);
@@ -22,8 +22,9 @@ struct SumTotals {
     py += U(IMY, k, j, i);
     pz += U(IMZ, k, j, i);
     e += U(IEN, k, j, i);
-    ek += 0.5 * (U(IMX, k, j, i) * U(IMX, k, j, i) + U(IMY, k, j, i) * U(IMY, k, j, i) +
-                 U(IMZ, k, j, i) * U(IMZ, k, j, i)) / n;
+    ek += 0.5 *
+          (U(IMX, k, j, i) * U(IMX, k, j, i) + U(IMY, k, j, i) * U(IMY, k, j, i) + U(IMZ, k, j, i) * U(IMZ, k, j, i)) /
+          n;
   }
 };
 
@@ -80,8 +81,8 @@ WallForces wall_forces(const Fields& f) {
 Totals totals(const Fields& f) {
   Totals t;
   SumTotals k{f.U, f.grid.interior()};
-  Kokkos::parallel_reduce("totals", Policy(0, k.box.size()), k, t.mass, t.momentum[0],
-                          t.momentum[1], t.momentum[2], t.energy, t.kinetic);
+  Kokkos::parallel_reduce("totals", Policy(0, k.box.size()), k, t.mass, t.momentum[0], t.momentum[1], t.momentum[2],
+                          t.energy, t.kinetic);
   const double vol = f.grid.cell_volume();
   t.mass *= vol;
   for (double& p : t.momentum) p *= vol;

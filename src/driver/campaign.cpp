@@ -35,7 +35,6 @@ std::string hms(double s) {
 // The time of event m of a periodic schedule with spacing `every`, and the first m after time t.
 long next_index(double t, double every) { return long(std::floor(t / every * (1 + 1e-12))) + 1; }
 
-
 class Runner {
  public:
   Runner(const SimConfig& cfg, const CampaignOptions& opt, const CheckpointState* restart)
@@ -46,7 +45,10 @@ class Runner {
     if (restart) {
       Counters c;
       const auto& s = restart->scalars;
-      auto get = [&s](const char* k) { auto it = s.find(k); return it == s.end() ? 0.0 : it->second; };
+      auto get = [&s](const char* k) {
+        auto it = s.find(k);
+        return it == s.end() ? 0.0 : it->second;
+      };
       c.nu_floor_cells = get("nu_floor_cells");
       c.mass_added = get("mass_added");
       c.T_floor_cells = get("T_floor_cells");
@@ -70,8 +72,8 @@ class Runner {
     // the per-step layer statistics (three or four reductions a step) only where they are written
     sim_.set_per_step_diagnostics(period_ > 0 || cfg_.output.history_steps > 0);
     // a restart keeps the rows up to its checkpoint (later ones were not reached)
-    history_ = std::make_unique<CsvLog>(dir_ + "/history.csv", history_columns(),
-                                        restart ? double(sim_.steps()) + 1 : -1.0);
+    history_ =
+        std::make_unique<CsvLog>(dir_ + "/history.csv", history_columns(), restart ? double(sim_.steps()) + 1 : -1.0);
     if (period_ > 0)
       cycles_ = std::make_unique<CsvLog>(dir_ + "/cycles.csv", cycle_columns(),
                                          restart ? double(stats_.current().cycle) : -1.0);
@@ -128,16 +130,19 @@ class Runner {
       if (opt_.stop_request && *opt_.stop_request != 0) {
         const int sig = *opt_.stop_request;
         checkpoint();
-        std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
-                     "  granhydro run --restart %s\n", sig, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
+        std::fprintf(stderr,
+                     "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
+                     "  granhydro run --restart %s\n",
+                     sig, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
         result = {CampaignEnd::stop_request, sig};
         break;
       }
       if (o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s && !finished()) {
         checkpoint();
-        std::fprintf(stderr, "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
-                     "continue with\n  granhydro run --restart %s\n", o.wall_limit_s, ckpt_path_.c_str(),
-                     sim_.steps(), ckpt_path_.c_str());
+        std::fprintf(stderr,
+                     "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
+                     "continue with\n  granhydro run --restart %s\n",
+                     o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
         result.end = CampaignEnd::wall_limit;
         break;
       }
@@ -167,8 +172,8 @@ class Runner {
     const Grid& g = sim_.grid();
     const Plate& p = sim_.plate();
     std::printf("granhydro: %s\n", version_string().c_str());
-    std::printf("  grid %d x %d x %d (dx %.3g, dy %.3g, dz %.3g), %ld cells; output %s\n", g.nx, g.ny, g.nz, g.dx,
-                g.dy, g.dz, g.cells(), dir_.c_str());
+    std::printf("  grid %d x %d x %d (dx %.3g, dy %.3g, dz %.3g), %ld cells; output %s\n", g.nx, g.ny, g.nz, g.dx, g.dy,
+                g.dz, g.cells(), dir_.c_str());
     if (p.driven())
       std::printf("  plate: Gamma %.3g, f* %.3g, f %.4g, A %.4g, period %.4g; running to cycle %.4g (t = %.5g)\n",
                   p.Gamma, cfg_.drive.fstar, p.f, p.A, period_, t_end_ / period_, t_end_);
@@ -182,12 +187,11 @@ class Runner {
     const double rate = double(sim_.steps() - step_start) * sim_.grid().cells() / wall;
     const double eta = (t - t_start) > 0 ? wall / (t - t_start) * (t_end_ - t) : -1;
     if (period_ > 0)
-      std::printf("[granhydro] cycle %.3f/%.3g ft %.3f step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n",
-                  t / period_, t_end_ / period_, std::fmod(t / period_, 1.0), sim_.steps(), sim_.last_dt(), rate,
-                  hms(eta).c_str());
+      std::printf("[granhydro] cycle %.3f/%.3g ft %.3f step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n", t / period_,
+                  t_end_ / period_, std::fmod(t / period_, 1.0), sim_.steps(), sim_.last_dt(), rate, hms(eta).c_str());
     else
-      std::printf("[granhydro] t %.5g/%.5g step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n", t, t_end_,
-                  sim_.steps(), sim_.last_dt(), rate, hms(eta).c_str());
+      std::printf("[granhydro] t %.5g/%.5g step %ld dt %.3e | %.3g cell-updates/s | ETA %s\n", t, t_end_, sim_.steps(),
+                  sim_.last_dt(), rate, hms(eta).c_str());
     std::fflush(stdout);
   }
 
@@ -201,15 +205,15 @@ class Runner {
     std::printf("  floors: nu %.0f cell-steps (mass added %.4g = %.3g%% of the layer), T %.0f; nu_cap hits %.0f\n",
                 c.nu_floor_cells, c.mass_added, 100 * c.mass_added / std::fmax(sim_.totals().mass, 1e-300),
                 c.T_floor_cells, c.cap_cells);
-    std::printf("  floor energy added %.4g; positivity fallback: %.0f first-order cell updates, %.0f steps retaken "
-                "with half the dt\n",
-                c.energy_added, c.fallback_cells, c.step_retries);
+    std::printf(
+        "  floor energy added %.4g; positivity fallback: %.0f first-order cell updates, %.0f steps retaken "
+        "with half the dt\n",
+        c.energy_added, c.fallback_cells, c.step_retries);
     std::printf("  %s\n", run_steps_.text().c_str());
     if (summary_.cycles() > 0) {
       std::printf("  last %ld cycles (%ld to %ld; cycles_summary.csv) %14s %12s\n", summary_.cycles(),
                   summary_.first_cycle(), summary_.last_cycle(), "mean", "sd");
-      for (const SummaryLine& l : summary_.lines())
-        std::printf("    %-40s %12.6g %12.6g\n", l.quantity, l.mean, l.sd);
+      for (const SummaryLine& l : summary_.lines()) std::printf("    %-40s %12.6g %12.6g\n", l.quantity, l.mean, l.sd);
     }
     double total = 0;
     for (const auto& kv : sim_.kernel_times().seconds()) total += kv.second;
@@ -274,10 +278,14 @@ class Runner {
     s.step = sim_.steps();
     s.dt = sim_.last_dt();
     const Counters& c = sim_.counters();
-    s.scalars = {{"nu_floor_cells", c.nu_floor_cells}, {"mass_added", c.mass_added},
-                 {"T_floor_cells", c.T_floor_cells},   {"energy_added", c.energy_added},
-                 {"cap_cells", c.cap_cells},           {"snapshot_index", double(snap_index_)},
-                 {"fallback_cells", c.fallback_cells}, {"step_retries", c.step_retries},
+    s.scalars = {{"nu_floor_cells", c.nu_floor_cells},
+                 {"mass_added", c.mass_added},
+                 {"T_floor_cells", c.T_floor_cells},
+                 {"energy_added", c.energy_added},
+                 {"cap_cells", c.cap_cells},
+                 {"snapshot_index", double(snap_index_)},
+                 {"fallback_cells", c.fallback_cells},
+                 {"step_retries", c.step_retries},
                  {"ma_since_history", ma_since_history_}};
     stats_.save(s.scalars);
     summary_.save(s.scalars);
@@ -299,9 +307,9 @@ class Runner {
   std::unique_ptr<CsvLog> cycles_;
   CycleStats stats_;
   CycleSummary summary_{cfg_.output.summary_cycles};  // the last N completed cycles
-  StepTally run_steps_;  // the steps of this process, for the summary
-  double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
-  std::string ckpt_path_;  // the last checkpoint written, empty before the first
+  StepTally run_steps_;                               // the steps of this process, for the summary
+  double ma_since_history_ = 0;                       // the largest per-step 1%-mass Ma since the last history line
+  std::string ckpt_path_;                             // the last checkpoint written, empty before the first
 };
 
 }  // namespace

@@ -7,12 +7,33 @@
 namespace granhydro {
 
 std::vector<std::string> history_columns() {
-  return {"step",           "time",           "cycle",         "dt",           "mass",
-          "momentum_x",     "momentum_y",     "momentum_z",    "energy",       "kinetic",
-          "ma_1pct",        "ma_max_1pct",    "dpdz_1pct",     "dpdx_1pct",    "ux_mass_mean",
-          "ux_layer_mean",  "z_cm",           "plate_force",   "nu_floor_cells", "floor_mass_added",
-          "floor_energy_added", "T_floor_cells", "cap_cells",   "fallback_cells", "step_retries",
-          "sts_stages",     "dt_bound"};
+  return {"step",
+          "time",
+          "cycle",
+          "dt",
+          "mass",
+          "momentum_x",
+          "momentum_y",
+          "momentum_z",
+          "energy",
+          "kinetic",
+          "ma_1pct",
+          "ma_max_1pct",
+          "dpdz_1pct",
+          "dpdx_1pct",
+          "ux_mass_mean",
+          "ux_layer_mean",
+          "z_cm",
+          "plate_force",
+          "nu_floor_cells",
+          "floor_mass_added",
+          "floor_energy_added",
+          "T_floor_cells",
+          "cap_cells",
+          "fallback_cells",
+          "step_retries",
+          "sts_stages",
+          "dt_bound"};
 }
 
 std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
@@ -51,10 +72,9 @@ std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
 }
 
 std::vector<std::string> cycle_columns() {
-  std::vector<std::string> c{"cycle",           "steps",          "dt_mean",       "ma_max_1pct",
-                             "dpdz_1pct_mean",  "dpdx_1pct_mean", "ux_mass_mean",  "ux_layer_mean",
-                             "plate_force_max", "takeoff_phase",  "landing_phase", "fallback_cells",
-                             "sts_stages_mean"};
+  std::vector<std::string> c{"cycle",          "steps",          "dt_mean",        "ma_max_1pct",     "dpdz_1pct_mean",
+                             "dpdx_1pct_mean", "ux_mass_mean",   "ux_layer_mean",  "plate_force_max", "takeoff_phase",
+                             "landing_phase",  "fallback_cells", "sts_stages_mean"};
   // then the share of the cycle's steps each limit bound: bound_acoustic, ..., bound_retry
   for (int b = 0; b < kStepBounds; ++b) c.push_back(std::string("bound_") + step_bound_name(StepBound(b)));
   return c;
@@ -71,8 +91,10 @@ std::vector<CsvCell> cycle_row(const CycleRow& r) {
                            C::digits_of(r.time_mean(r.dpdx_dt), 9),
                            C::digits_of(r.time_mean(r.ux_mass_dt), 9),
                            C::digits_of(r.time_mean(r.ux_layer_dt), 9),
-                           C::digits_of(r.plate_force_max, 6), C::digits_of(r.takeoff_phase, 6),
-                           C::digits_of(r.landing_phase, 6),   C::count(r.fallback_cells),
+                           C::digits_of(r.plate_force_max, 6),
+                           C::digits_of(r.takeoff_phase, 6),
+                           C::digits_of(r.landing_phase, 6),
+                           C::count(r.fallback_cells),
                            C::digits_of(r.sts_stages / steps, 4)};
   for (int b = 0; b < kStepBounds; ++b) row.push_back(C::digits_of(r.bound_steps[b] / steps, 4));
   return row;

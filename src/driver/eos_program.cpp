@@ -66,9 +66,10 @@ int eos_table_program(const EosTableOptions& o) {
     std::cout.flush();
     return std::cout ? 0 : fail(1, "cannot write to stdout");
   }
-  std::printf("Equation of state and transport at e = %g, T = %g, nu_max = %g, nu_cap = %g, ell_max = %g "
-              "(sigma = %g, M = 1)\n",
-              g.e, o.T, g.nu_max, g.nu_cap, g.ell_max, g.sigma);
+  std::printf(
+      "Equation of state and transport at e = %g, T = %g, nu_max = %g, nu_cap = %g, ell_max = %g "
+      "(sigma = %g, M = 1)\n",
+      g.e, o.T, g.nu_max, g.nu_cap, g.ell_max, g.sigma);
   std::fflush(stdout);
   print_eos_table(std::cout, rows);
   std::cout.flush();

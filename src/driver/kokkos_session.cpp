@@ -1,8 +1,8 @@
 // Kokkos's lifetime for the command-line program (driver/kokkos_session.hpp).
 #include "granhydro/driver/kokkos_session.hpp"
 
-#include <Kokkos_Core.hpp>
 #include <unistd.h>
+#include <Kokkos_Core.hpp>
 
 #include <cstdio>
 #include <iostream>

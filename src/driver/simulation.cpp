@@ -65,8 +65,8 @@ void Simulation::fail_bad_state(const char* where) {
   throw SolverError(msg);
 }
 
-bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight,
-                                Counters& tally, double& plate, double& ceiling) {
+bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally,
+                                double& plate, double& ceiling) {
   const NumericsConfig& nc = cfg_.numerics;
   const double g_eff = plate_.gravity(t_stage);
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
@@ -110,7 +110,8 @@ bool Simulation::hyperbolic_step(double dt, Counters& tally, double& plate, doub
     KernelTimes::Scope s(times_, "update");
     Kokkos::deep_copy(fields_.U0, fields_.U);  // the RK base (explicit: step() copied it already)
   }
-  if (cfg_.numerics.integrator == Integrator::euler) return rhs_and_update(t_, dt, 0.0, 1.0, 1.0, tally, plate, ceiling);
+  if (cfg_.numerics.integrator == Integrator::euler)
+    return rhs_and_update(t_, dt, 0.0, 1.0, 1.0, tally, plate, ceiling);
   // Heun: U = U0/2 + (U1 + dt L(U1))/2 = U0 + dt (L(U0) + L(U1))/2, so each stage's fluxes
   // weigh 1/2, and a floor applied to U1 keeps half its weight.
   if (!rhs_and_update(t_, dt, 0.0, 1.0, 0.5, tally, plate, ceiling)) return false;
@@ -164,8 +165,7 @@ double Simulation::choose_dt(double dt_cap, double& dt_free) {
     std::snprintf(msg, sizeof msg,
                   "time step %.3g fell below numerics.dt_min = %.3g at step %ld, t = %.9g (limits: acoustic "
                   "%.3g, viscous %.3g, thermal %.3g, cooling %.3g)",
-                  dt_free, nc.dt_min, step_, t_, limits_.acoustic, limits_.viscous, limits_.thermal,
-                  limits_.cooling);
+                  dt_free, nc.dt_min, step_, t_, limits_.acoustic, limits_.viscous, limits_.thermal, limits_.cooling);
     throw SolverError(msg);
   }
   return dt;

@@ -137,8 +137,8 @@ void seal_image(h5::FileImage& image, const std::string& context) {
   if (image.size < kHeaderBytes) h5::fail(context, "HDF5 image is shorter than its user block");
   const std::uint64_t hash = hash_bytes(image.bytes.get() + kHeaderBytes, image.size - kHeaderBytes);
   char header[kHeaderBytes] = {};
-  std::snprintf(header, sizeof header, kHeaderFormatWrite, kHeaderVersion,
-                static_cast<unsigned long long>(image.size), static_cast<unsigned long long>(hash));
+  std::snprintf(header, sizeof header, kHeaderFormatWrite, kHeaderVersion, static_cast<unsigned long long>(image.size),
+                static_cast<unsigned long long>(hash));
   std::memcpy(image.bytes.get(), header, kHeaderBytes);
 }
 
@@ -179,8 +179,8 @@ void verify_envelope(const std::string& path, const std::string& context) {
   }
   if (version != kHeaderVersion) h5::fail(context, "unknown header_version " + std::to_string(version));
   if (static_cast<unsigned long long>(st.st_size) != file_bytes) {
-    h5::fail(context, "file has " + std::to_string(st.st_size) + " bytes, its header says " +
-                          std::to_string(file_bytes));
+    h5::fail(context,
+             "file has " + std::to_string(st.st_size) + " bytes, its header says " + std::to_string(file_bytes));
   }
   FileHash h;
   const std::size_t chunk = std::size_t{1} << 20;  // a multiple of 8, as FileHash::update needs
@@ -192,13 +192,11 @@ void verify_envelope(const std::string& path, const std::string& context) {
 }
 
 std::string write_context(const std::string& path) { return "checkpoint " + path; }
-std::string corrupt_context(const std::string& path) {
-  return "checkpoint " + path + " is corrupt or incomplete";
-}
+std::string corrupt_context(const std::string& path) { return "checkpoint " + path + " is corrupt or incomplete"; }
 
 std::size_t expected_size(const CheckpointState& s) {
-  return static_cast<std::size_t>(s.nvar) * static_cast<std::size_t>(s.grid.nz) *
-         static_cast<std::size_t>(s.grid.ny) * static_cast<std::size_t>(s.grid.nx);
+  return static_cast<std::size_t>(s.nvar) * static_cast<std::size_t>(s.grid.nz) * static_cast<std::size_t>(s.grid.ny) *
+         static_cast<std::size_t>(s.grid.nx);
 }
 
 void validate_for_write(const CheckpointState& s, const std::string& context) {
@@ -234,8 +232,8 @@ void write_members(hid_t root, const CheckpointState& s, const std::string& cont
   h5::write_attr(root, "config", s.config, context);
   h5::write_attr(root, "version", s.version, context);
   h5::write_dataset(root, "conserved",
-                    {static_cast<hsize_t>(s.nvar), static_cast<hsize_t>(s.grid.nz),
-                     static_cast<hsize_t>(s.grid.ny), static_cast<hsize_t>(s.grid.nx)},
+                    {static_cast<hsize_t>(s.nvar), static_cast<hsize_t>(s.grid.nz), static_cast<hsize_t>(s.grid.ny),
+                     static_cast<hsize_t>(s.grid.nx)},
                     s.conserved.data(), context);
   h5::Handle group = h5::create_group(root, "scalars", context);
   for (const auto& [name, value] : s.scalars) h5::write_attr(group.get(), name, value, context);
@@ -245,8 +243,7 @@ void write_members(hid_t root, const CheckpointState& s, const std::string& cont
 }
 
 // The whole file, built in memory (see h5::create_memory_file for why).
-h5::FileImage checkpoint_image(const std::string& name, const CheckpointState& s,
-                               const std::string& context) {
+h5::FileImage checkpoint_image(const std::string& name, const CheckpointState& s, const std::string& context) {
   std::size_t bytes = 64 * 1024 + s.conserved.size() * sizeof(double) + s.config.size() + s.version.size();
   for (const auto& kv : s.scalars) bytes += 128 + kv.first.size();
   h5::Handle f = h5::create_memory_file(name, bytes, context, kHeaderBytes);
@@ -260,15 +257,13 @@ h5::FileImage checkpoint_image(const std::string& name, const CheckpointState& s
 
 int read_count(hid_t root, const char* name, const std::string& context) {
   const std::int64_t v = h5::read_attr_int64(root, name, context);
-  if (v < 1 || v > INT_MAX)
-    h5::fail(context, std::string(name) + " = " + std::to_string(v) + " is out of range");
+  if (v < 1 || v > INT_MAX) h5::fail(context, std::string(name) + " = " + std::to_string(v) + " is out of range");
   return static_cast<int>(v);
 }
 
 void read_root_attributes(hid_t root, CheckpointState& s, const std::string& context) {
   const std::string format = h5::read_attr_string(root, "format", context);
-  if (format != kCheckpointFormat)
-    h5::fail(context, "format is '" + format + "', not a granhydro checkpoint");
+  if (format != kCheckpointFormat) h5::fail(context, "format is '" + format + "', not a granhydro checkpoint");
   const std::int64_t version = h5::read_attr_int64(root, "format_version", context);
   if (version != kCheckpointFormatVersion) {
     h5::fail(context, "unknown format_version " + std::to_string(version) + " (this build reads " +
@@ -299,15 +294,14 @@ void read_conserved(hid_t root, CheckpointState& s, const std::string& context) 
                                      static_cast<hsize_t>(s.grid.ny), static_cast<hsize_t>(s.grid.nx)};
   const std::vector<hsize_t> have = h5::dataset_dims(root, "conserved", context);
   if (have != want) {
-    h5::fail(context, "conserved has shape " + shape_text(have) +
-                          ", expected (nvar, nz, ny, nx) = " + shape_text(want));
+    h5::fail(context,
+             "conserved has shape " + shape_text(have) + ", expected (nvar, nz, ny, nx) = " + shape_text(want));
   }
   // Sizes come from a possibly damaged file: check their product and the bytes actually stored
   // before allocating or reading anything.
   hsize_t count = 1;
   for (hsize_t d : want) {
-    if (count > std::numeric_limits<hsize_t>::max() / sizeof(double) / d)
-      h5::fail(context, "conserved is too large");
+    if (count > std::numeric_limits<hsize_t>::max() / sizeof(double) / d) h5::fail(context, "conserved is too large");
     count *= d;
   }
   const hsize_t stored = h5::dataset_storage_bytes(root, "conserved", context);

@@ -35,12 +35,10 @@ void sync_and_close(int fd, bool sync, const std::string& file, const std::strin
 }  // namespace
 
 void rename_into_place(const std::string& tmp, const std::string& path, const std::string& context) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    fail_errno(context, "rename of " + tmp + " to " + path, errno);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_errno(context, "rename of " + tmp + " to " + path, errno);
 }
 
-void write_file(const std::string& file, const char* data, std::size_t size, bool sync,
-                const std::string& context) {
+void write_file(const std::string& file, const char* data, std::size_t size, bool sync, const std::string& context) {
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail_errno(context, "open of " + file, errno);
   std::size_t done = 0;
@@ -52,8 +50,7 @@ void write_file(const std::string& file, const char* data, std::size_t size, boo
       const int err = n < 0 ? errno : EIO;
       (void)::close(fd);
       fail_errno(context,
-                 "write of " + file + " (" + std::to_string(done) + " of " + std::to_string(size) +
-                     " bytes written)",
+                 "write of " + file + " (" + std::to_string(done) + " of " + std::to_string(size) + " bytes written)",
                  err);
     }
     done += static_cast<std::size_t>(n);
@@ -76,8 +73,7 @@ void fsync_parent_directory(const std::string& path, const std::string& context)
 
 void remove_quietly(const std::string& file) noexcept { (void)::unlink(file.c_str()); }
 
-void replace_file(const std::string& path, const char* data, std::size_t size, bool sync,
-                  const std::string& context) {
+void replace_file(const std::string& path, const char* data, std::size_t size, bool sync, const std::string& context) {
   const std::string tmp = path + ".tmp";
   try {
     write_file(tmp, data, size, sync, context);

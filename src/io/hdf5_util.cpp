@@ -105,8 +105,7 @@ FileImage close_to_image(Handle& file, const std::string& context, std::size_t u
   image.size = userblock + static_cast<std::size_t>(size);
   image.bytes.reset(new char[image.size]);  // not value-initialised: all but the user block is overwritten
   std::memset(image.bytes.get(), 0, userblock);
-  const ssize_t got =
-      H5Fget_file_image(file.get(), image.bytes.get() + userblock, static_cast<std::size_t>(size));
+  const ssize_t got = H5Fget_file_image(file.get(), image.bytes.get() + userblock, static_cast<std::size_t>(size));
   check(got < 0 ? -1 : 0, context, "H5Fget_file_image");
   if (got != size) fail(context, "H5Fget_file_image returned a short image");
   check(file.close(), context, "H5Fclose");
@@ -139,8 +138,8 @@ void write_scalar_attr(hid_t obj, const std::string& name, hid_t file_type, hid_
                        const std::string& context) {
   const std::string what = "attribute " + name;
   Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, context, "H5Screate for " + what);
-  Handle attr = checked(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose, context, "H5Acreate of " + what);
+  Handle attr = checked(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                        context, "H5Acreate of " + what);
   check(H5Awrite(attr.get(), mem_type, value), context, "H5Awrite of " + what);
   check(attr.close(), context, "H5Aclose of " + what);
 }
@@ -167,8 +166,7 @@ Handle open_scalar_attr(hid_t obj, const std::string& name, H5T_class_t cls, con
 }
 
 template <class T>
-T read_numeric_attr(hid_t obj, const std::string& name, H5T_class_t cls, hid_t mem_type,
-                    const std::string& context) {
+T read_numeric_attr(hid_t obj, const std::string& name, H5T_class_t cls, hid_t mem_type, const std::string& context) {
   Handle attr = open_scalar_attr(obj, name, cls, context);
   T value{};
   check(H5Aread(attr.get(), mem_type, &value), context, "H5Aread of attribute " + name);
@@ -247,13 +245,12 @@ std::vector<std::string> attr_names(hid_t obj, const std::string& context) {
 void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
                    const std::string& context) {
   const std::string what = "dataset " + name;
-  Handle space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
-                         context, "H5Screate_simple for " + what);
-  Handle dset = checked(
-      H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose, context, "H5Dcreate of " + what);
-  check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), context,
-        "H5Dwrite of " + what);
+  Handle space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, context,
+                         "H5Screate_simple for " + what);
+  Handle dset =
+      checked(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+              H5Dclose, context, "H5Dcreate of " + what);
+  check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), context, "H5Dwrite of " + what);
   check(dset.close(), context, "H5Dclose of " + what);
 }
 

@@ -21,13 +21,11 @@ constexpr std::int64_t kSnapshotFormatVersion = 1;
 std::string snapshot_context(const std::string& path) { return "snapshot " + path; }
 
 std::size_t cell_count(const GridShape& grid) {
-  return static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny) *
-         static_cast<std::size_t>(grid.nz);
+  return static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny) * static_cast<std::size_t>(grid.nz);
 }
 
 // Everything that can be wrong with the arguments is rejected before a file is touched.
-void validate_fields(const GridShape& grid, const std::vector<HostField>& fields,
-                     const std::string& context) {
+void validate_fields(const GridShape& grid, const std::vector<HostField>& fields, const std::string& context) {
   validate_grid(grid, context);
   const std::size_t n = cell_count(grid);
   std::set<std::string> seen;
@@ -36,8 +34,8 @@ void validate_fields(const GridShape& grid, const std::vector<HostField>& fields
     if (!seen.insert(f.name).second) throw IoError(context + ": field '" + f.name + "' given twice");
     if (f.data.size() != n) {
       throw IoError(context + ": field '" + f.name + "' has " + std::to_string(f.data.size()) +
-                    " values, expected nz*ny*nx = " + std::to_string(grid.nz) + "*" +
-                    std::to_string(grid.ny) + "*" + std::to_string(grid.nx) + " = " + std::to_string(n));
+                    " values, expected nz*ny*nx = " + std::to_string(grid.nz) + "*" + std::to_string(grid.ny) + "*" +
+                    std::to_string(grid.nx) + " = " + std::to_string(n));
     }
   }
 }
@@ -62,8 +60,7 @@ void write_meta(hid_t root, const GridShape& grid, const SnapshotMeta& meta, con
   h5::write_attr(root, "version", meta.version, context);
 }
 
-void write_fields(hid_t root, const GridShape& grid, const std::vector<HostField>& fields,
-                  const std::string& context) {
+void write_fields(hid_t root, const GridShape& grid, const std::vector<HostField>& fields, const std::string& context) {
   h5::Handle group = h5::create_group(root, "fields", context);
   const std::vector<hsize_t> dims = {static_cast<hsize_t>(grid.nz), static_cast<hsize_t>(grid.ny),
                                      static_cast<hsize_t>(grid.nx)};
@@ -81,7 +78,6 @@ h5::FileImage snapshot_image(const std::string& name, const GridShape& grid, con
   write_fields(f.get(), grid, fields, context);
   return h5::close_to_image(f, context);
 }
-
 
 }  // namespace
 

@@ -22,31 +22,19 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
     }
   }
   return out;
 }
 
 void write_xdmf_grid(std::ostream& out, const GridShape& grid, const SeriesEntry& e) {
-  const std::string cells =
-      std::to_string(grid.nz) + " " + std::to_string(grid.ny) + " " + std::to_string(grid.nx);
+  const std::string cells = std::to_string(grid.nz) + " " + std::to_string(grid.ny) + " " + std::to_string(grid.nx);
   // The fields are cell-centred: the CoRectMesh counts nodes, one more than cells per direction.
   const std::string nodes =
       std::to_string(grid.nz + 1) + " " + std::to_string(grid.ny + 1) + " " + std::to_string(grid.nx + 1);
@@ -62,10 +50,9 @@ void write_xdmf_grid(std::ostream& out, const GridShape& grid, const SeriesEntry
       << exact(grid.dz) << " " << exact(grid.dy) << " " << exact(grid.dx) << "</DataItem>\n"
       << "        </Geometry>\n";
   for (const std::string& name : e.fields) {
-    out << "        <Attribute Name=\"" << xml_escape(name)
-        << "\" Center=\"Cell\" AttributeType=\"Scalar\">\n"
-        << "          <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"" << cells
-        << "\">" << xml_escape(e.h5_file) << ":/fields/" << xml_escape(name) << "</DataItem>\n"
+    out << "        <Attribute Name=\"" << xml_escape(name) << "\" Center=\"Cell\" AttributeType=\"Scalar\">\n"
+        << "          <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"" << cells << "\">"
+        << xml_escape(e.h5_file) << ":/fields/" << xml_escape(name) << "</DataItem>\n"
         << "        </Attribute>\n";
   }
   out << "      </Grid>\n";
@@ -87,8 +74,7 @@ std::string xdmf_text(const GridShape& grid, const std::vector<SeriesEntry>& ent
 
 }  // namespace
 
-void write_xdmf_series(const std::string& xmf_path, const GridShape& grid,
-                       const std::vector<SeriesEntry>& entries) {
+void write_xdmf_series(const std::string& xmf_path, const GridShape& grid, const std::vector<SeriesEntry>& entries) {
   const std::string context = "XDMF series " + xmf_path;
   validate_grid(grid, context);
   for (const SeriesEntry& e : entries) {

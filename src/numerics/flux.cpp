@@ -77,13 +77,12 @@ struct Column {
 template <int D, Limiter lim, bool defer_eos = false>
 KOKKOS_FORCEINLINE_FUNCTION FaceState reconstruct(const Column<D>& w, int side, const Granular& g, double gdz,
                                                   bool wall = false) {
-  const int c = side < 0 ? -1 : 0;  // the cell the state comes from
+  const int c = side < 0 ? -1 : 0;         // the cell the state comes from
   const double h = side < 0 ? 0.5 : -0.5;  // face offset from its centre, in cells
   FaceState s;
   GRANHYDRO_UNROLL
   for (int m = 0; m < 3; ++m) {
-    const double um = w(PVX + m, c - 1), u0 = w(PVX + m, c),
-                 up = w(PVX + m, c + 1);
+    const double um = w(PVX + m, c - 1), u0 = w(PVX + m, c), up = w(PVX + m, c + 1);
     s.u[m] = u0 + h * limited_slope(u0 - um, up - u0, lim);
   }
   const double Tm = w(PT, c - 1), T0 = w(PT, c), Tp = w(PT, c + 1);
@@ -258,7 +257,11 @@ struct InviscidFlux {
 template <int D, Limiter lim, Riemann rs>
 void launch_inviscid(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
-  InviscidFlux<D, lim, rs> k{f.W, f.F[D], gr.faces(D), p.granular, D == 2 ? p.g_eff * gr.dz : 0.0,
+  InviscidFlux<D, lim, rs> k{f.W,
+                             f.F[D],
+                             gr.faces(D),
+                             p.granular,
+                             D == 2 ? p.g_eff * gr.dz : 0.0,
                              D == 2 ? WallFaces::of(gr, p.z_walls) : WallFaces{}};
   const char* names[3] = {"inviscid_flux_x", "inviscid_flux_y", "inviscid_flux_z"};
   for_each_row(names[D], k.faces, k);
@@ -268,10 +271,14 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
 template <int D>
 void launch_inviscid(const Fields& f, const FluxParams& p) {
   const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
-  if (mc && hll) launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p);
-  else if (mc) launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p);
-  else if (hll) launch_inviscid<D, Limiter::minmod, Riemann::hll>(f, p);
-  else launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p);
+  if (mc && hll)
+    launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p);
+  else if (mc)
+    launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p);
+  else if (hll)
+    launch_inviscid<D, Limiter::minmod, Riemann::hll>(f, p);
+  else
+    launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p);
 }
 
 // The z faces of the plate and the ceiling only: two layers of faces, one face per iteration.
@@ -290,10 +297,14 @@ void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
 
 void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
   const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
-  if (mc && hll) launch_inviscid_walls<Limiter::mc, Riemann::hll>(f, p);
-  else if (mc) launch_inviscid_walls<Limiter::mc, Riemann::rusanov>(f, p);
-  else if (hll) launch_inviscid_walls<Limiter::minmod, Riemann::hll>(f, p);
-  else launch_inviscid_walls<Limiter::minmod, Riemann::rusanov>(f, p);
+  if (mc && hll)
+    launch_inviscid_walls<Limiter::mc, Riemann::hll>(f, p);
+  else if (mc)
+    launch_inviscid_walls<Limiter::mc, Riemann::rusanov>(f, p);
+  else if (hll)
+    launch_inviscid_walls<Limiter::minmod, Riemann::hll>(f, p);
+  else
+    launch_inviscid_walls<Limiter::minmod, Riemann::rusanov>(f, p);
 }
 
 }  // namespace
@@ -303,9 +314,12 @@ void inviscid_wall_flux(const Fields& f, const FluxParams& p) {
 }
 
 void inviscid_flux(const Fields& f, int dir, const FluxParams& p) {
-  if (dir == 0) launch_inviscid<0>(f, p);
-  else if (dir == 1) launch_inviscid<1>(f, p);
-  else launch_inviscid<2>(f, p);
+  if (dir == 0)
+    launch_inviscid<0>(f, p);
+  else if (dir == 1)
+    launch_inviscid<1>(f, p);
+  else
+    launch_inviscid<2>(f, p);
 }
 
 }  // namespace granhydro

@@ -67,8 +67,8 @@ KOKKOS_INLINE_FUNCTION void add_first_order_divergence(const Array4& W, int k, i
 // For an unflagged cell: the change of its update when the face shared with a neighbour flagged in
 // this round switches from the high-order flux (in Fd) to the first-order one.
 template <int D>
-KOKKOS_INLINE_FUNCTION void add_face_corrections(const Array4& W, const Array4& Fd, const Array4& flag, int k,
-                                                 int j, int i, const WallFaces& walls, double round, double inv_d,
+KOKKOS_INLINE_FUNCTION void add_face_corrections(const Array4& W, const Array4& Fd, const Array4& flag, int k, int j,
+                                                 int i, const WallFaces& walls, double round, double inv_d,
                                                  double corr[kNCons], bool& any) {
   const int dk = D == 2, dj = D == 1, di = D == 0;
   double Ff[kNCons];
@@ -174,8 +174,7 @@ struct MarkRound {
 
 }  // namespace
 
-FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, const FallbackParams& p,
-                                   double flagged) {
+FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, const FallbackParams& p, double flagged) {
   const Grid& gr = f.grid;
   FallbackReport r;
   const Box box = gr.interior();
@@ -190,9 +189,24 @@ FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, co
     halo.exchange(f.flag);
     r.cells += flagged;
     ++r.rounds;
-    FallbackRound k{f.U, f.U0, f.W, f.F[0], f.F[1], f.F[2], f.flag, p.granular, p.dt, p.a, p.b, p.g_eff,
-                    round, gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                    gr.active(2) ? 1.0 / gr.dz : 0.0, walls, p.collisional_loss};
+    FallbackRound k{f.U,
+                    f.U0,
+                    f.W,
+                    f.F[0],
+                    f.F[1],
+                    f.F[2],
+                    f.flag,
+                    p.granular,
+                    p.dt,
+                    p.a,
+                    p.b,
+                    p.g_eff,
+                    round,
+                    gr.active(0) ? 1.0 / gr.dx : 0.0,
+                    gr.active(1) ? 1.0 / gr.dy : 0.0,
+                    gr.active(2) ? 1.0 / gr.dz : 0.0,
+                    walls,
+                    p.collisional_loss};
     for_each_cell("positivity_fallback", box, k);
     r.unresolved += sum_each_cell("positivity_unresolved", box, MarkRound{f.U, f.flag, round, true});
     flagged = sum_each_cell("positivity_mark", box, MarkRound{f.U, f.flag, round, false});

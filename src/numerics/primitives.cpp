@@ -23,7 +23,12 @@ struct ConsToPrim {
       const int r = int(idx), j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
       double c[6] = {0, 0, 0, 0, 0, 0};
       row(k, j, c);
-      nu_cells += c[0]; mass += c[1]; T_cells += c[2]; energy += c[3]; cap += c[4]; bad += c[5];
+      nu_cells += c[0];
+      mass += c[1];
+      T_cells += c[2];
+      energy += c[3];
+      cap += c[4];
+      bad += c[5];
     } else {
       int k, j, i;
       box.index(idx, k, j, i);
@@ -148,8 +153,8 @@ FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorCo
   ConsToPrim kernel{f.U, f.W, box, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume()};
   FloorReport r;
   const long n = kHostLoops ? long(box.nj) * box.nk : box.size();
-  Kokkos::parallel_reduce("primitives", Policy(0, n), kernel, r.nu_floor_cells,
-                          r.mass_added, r.T_floor_cells, r.energy_added, r.cap_cells, r.bad_cells);
+  Kokkos::parallel_reduce("primitives", Policy(0, n), kernel, r.nu_floor_cells, r.mass_added, r.T_floor_cells,
+                          r.energy_added, r.cap_cells, r.bad_cells);
   return r;
 }
 
@@ -163,7 +168,9 @@ BadCell find_bad_cell(const Fields& f) {
         double u[kNCons];
         for (int v = 0; v < kNCons; ++v) u[v] = U(v, k + gr.gz, j + gr.gy, i + gr.gx);
         if (!admissible(u)) {  // non-finite, n <= 0 or negative internal energy
-          b.i = i; b.j = j; b.k = k;
+          b.i = i;
+          b.j = j;
+          b.k = k;
           for (int v = 0; v < kNCons; ++v) b.u[v] = U(v, k + gr.gz, j + gr.gy, i + gr.gx);
           return b;
         }

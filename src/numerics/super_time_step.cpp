@@ -38,7 +38,7 @@ Rkl2Coefficients rkl2_coefficients(int s, int j) {
 }
 
 double rkl2_survival(int s, int j) {
-  if (j == 0) return 1.0;  // Y_0 enters every stage with total weight 1
+  if (j == 0) return 1.0;           // Y_0 enters every stage with total weight 1
   double before = 0.0, last = 1.0;  // the change in Y_{j-1} and Y_j
   for (int k = j + 1; k <= s; ++k) {
     const Rkl2Coefficients c = rkl2_coefficients(s, k);
@@ -144,10 +144,24 @@ struct Rkl2Stage {
 template <bool First>
 Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
   const Grid& gr = f.grid;
-  const Rkl2Stage<First> k{f.U, f.U0, f.Y_prev, f.M0, f.F[0], f.F[1], f.F[2], f.W,
-                           gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                           gr.active(2) ? 1.0 / gr.dz : 0.0, tau, c.mu, c.nu, c.mu_tilde, c.gamma_tilde,
-                           T_floor, gr.cell_volume()};
+  const Rkl2Stage<First> k{f.U,
+                           f.U0,
+                           f.Y_prev,
+                           f.M0,
+                           f.F[0],
+                           f.F[1],
+                           f.F[2],
+                           f.W,
+                           gr.active(0) ? 1.0 / gr.dx : 0.0,
+                           gr.active(1) ? 1.0 / gr.dy : 0.0,
+                           gr.active(2) ? 1.0 / gr.dz : 0.0,
+                           tau,
+                           c.mu,
+                           c.nu,
+                           c.mu_tilde,
+                           c.gamma_tilde,
+                           T_floor,
+                           gr.cell_volume()};
   Rkl2StageReport r;
   sum3_each_cell("rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
   return r;

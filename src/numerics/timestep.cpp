@@ -22,8 +22,8 @@ struct Limits {
     return s;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co,
-                                         double& rx, double& ry, double& rz) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
+                                         double& ry, double& rz) const {
     int k, j, i;
     box.index(id, k, j, i);
     const double n = W(PN, k, j, i), c = W(PC, k, j, i), T = W(PT, k, j, i);
@@ -60,10 +60,10 @@ StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool 
   Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, g};
   StepLimits s;
   double rx = 0, ry = 0, rz = 0;
-  Kokkos::parallel_reduce("step_limits", Policy(0, k.box.size()), k,
-                          Kokkos::Min<double>(s.acoustic), Kokkos::Min<double>(s.viscous),
-                          Kokkos::Min<double>(s.thermal), Kokkos::Min<double>(s.cooling),
-                          Kokkos::Max<double>(rx), Kokkos::Max<double>(ry), Kokkos::Max<double>(rz));
+  Kokkos::parallel_reduce("step_limits", Policy(0, k.box.size()), k, Kokkos::Min<double>(s.acoustic),
+                          Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal),
+                          Kokkos::Min<double>(s.cooling), Kokkos::Max<double>(rx), Kokkos::Max<double>(ry),
+                          Kokkos::Max<double>(rz));
   s.positivity = 1.0 / (rx + ry + rz);
   return s;
 }

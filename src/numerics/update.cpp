@@ -44,9 +44,22 @@ struct UpdateStage {
 
 double update_stage(const Fields& f, const StageParams& p) {
   const Grid& gr = f.grid;
-  UpdateStage k{f.U, f.U0, f.W, f.F[0], f.F[1], f.F[2], f.flag, gr.interior(), p.dt, p.a, p.b, p.g_eff,
-                gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                gr.active(2) ? 1.0 / gr.dz : 0.0, p.collisional_loss};
+  UpdateStage k{f.U,
+                f.U0,
+                f.W,
+                f.F[0],
+                f.F[1],
+                f.F[2],
+                f.flag,
+                gr.interior(),
+                p.dt,
+                p.a,
+                p.b,
+                p.g_eff,
+                gr.active(0) ? 1.0 / gr.dx : 0.0,
+                gr.active(1) ? 1.0 / gr.dy : 0.0,
+                gr.active(2) ? 1.0 / gr.dz : 0.0,
+                p.collisional_loss};
   return sum_each_cell("update_stage", k.box, k);
 }
 

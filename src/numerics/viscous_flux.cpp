@@ -19,7 +19,7 @@ template <int D>
 struct ViscousFlux {
   Array4 W, F;
   Box faces;
-  double inv_dx[3];   // 1/spacing, 0 for an inactive direction
+  double inv_dx[3];    // 1/spacing, 0 for an inactive direction
   InelasticWall sink;  // the inelastic wall's energy sink (off: adiabatic)
   WallFaces walls;     // the plate's and the ceiling's face (boundary/wall_faces.hpp)
   Granular g;
@@ -81,11 +81,15 @@ template <int D>
 void launch_viscous(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
   const bool walls = D == 2 && p.z_walls;
-  ViscousFlux<D> k{f.W, f.F[D], gr.faces(D),
-                   {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0,
-                    gr.active(2) ? 1.0 / gr.dz : 0.0},
-                   InelasticWall::of(p.walls, walls), walls ? WallFaces::of(gr, true) : WallFaces{}, p.granular,
-                   p.add_to_inviscid};
+  ViscousFlux<D> k{
+      f.W,
+      f.F[D],
+      gr.faces(D),
+      {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
+      InelasticWall::of(p.walls, walls),
+      walls ? WallFaces::of(gr, true) : WallFaces{},
+      p.granular,
+      p.add_to_inviscid};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
   for_each_cell(names[D], k.faces, k);
 }
@@ -93,9 +97,12 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
 }  // namespace
 
 void viscous_flux(const Fields& f, int dir, const FluxParams& p) {
-  if (dir == 0) launch_viscous<0>(f, p);
-  else if (dir == 1) launch_viscous<1>(f, p);
-  else launch_viscous<2>(f, p);
+  if (dir == 0)
+    launch_viscous<0>(f, p);
+  else if (dir == 1)
+    launch_viscous<1>(f, p);
+  else
+    launch_viscous<2>(f, p);
 }
 
 }  // namespace granhydro

@@ -6,8 +6,7 @@
 
 namespace granhydro {
 
-std::vector<EosRow> eos_table(const Granular& g, double T, double nu_lo, double nu_hi, int count,
-                              bool log_spacing) {
+std::vector<EosRow> eos_table(const Granular& g, double T, double nu_lo, double nu_hi, int count, bool log_spacing) {
   std::vector<EosRow> rows;
   rows.reserve(count);
   for (int k = 0; k < count; ++k) {
@@ -15,8 +14,8 @@ std::vector<EosRow> eos_table(const Granular& g, double T, double nu_lo, double 
     const double nu = log_spacing ? nu_lo * std::pow(nu_hi / nu_lo, s) : nu_lo + s * (nu_hi - nu_lo);
     const double n = g.number_density(nu);
     const Transport t = g.transport(n, T);
-    rows.push_back({nu, n, g.g0(nu), g.chi(nu), g.pressure(n, T), g.sound_speed(n, T), t.mu,
-                    t.lambda, t.kappa, g.collisional_loss(n, T), g.mean_free_path(n)});
+    rows.push_back({nu, n, g.g0(nu), g.chi(nu), g.pressure(n, T), g.sound_speed(n, T), t.mu, t.lambda, t.kappa,
+                    g.collisional_loss(n, T), g.mean_free_path(n)});
   }
   return rows;
 }
@@ -25,21 +24,21 @@ void write_eos_csv(std::ostream& out, const std::vector<EosRow>& rows) {
   out << "nu,n,g0,chi,p,c,mu,lambda,kappa,gamma,ell\n";
   char line[512];
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                  r.nu, r.n, r.g0, r.chi, r.p, r.c, r.mu, r.lambda, r.kappa, r.gamma, r.ell);
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.nu, r.n,
+                  r.g0, r.chi, r.p, r.c, r.mu, r.lambda, r.kappa, r.gamma, r.ell);
     out << line;
   }
 }
 
 void print_eos_table(std::ostream& out, const std::vector<EosRow>& rows) {
   char line[512];
-  std::snprintf(line, sizeof line, "%10s %10s %10s %10s %10s %10s %10s %10s %10s\n", "nu", "p", "c",
-                "mu", "lambda", "kappa", "gamma", "ell", "c/sqrt(T)");
+  std::snprintf(line, sizeof line, "%10s %10s %10s %10s %10s %10s %10s %10s %10s\n", "nu", "p", "c", "mu", "lambda",
+                "kappa", "gamma", "ell", "c/sqrt(T)");
   out << line;
   for (const auto& r : rows) {
     const double T = r.p / (r.n * r.chi);
-    std::snprintf(line, sizeof line, "%10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n",
-                  r.nu, r.p, r.c, r.mu, r.lambda, r.kappa, r.gamma, r.ell, r.c / std::sqrt(T));
+    std::snprintf(line, sizeof line, "%10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n", r.nu, r.p, r.c,
+                  r.mu, r.lambda, r.kappa, r.gamma, r.ell, r.c / std::sqrt(T));
     out << line;
   }
 }

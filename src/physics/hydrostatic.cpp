@@ -29,8 +29,9 @@ double HydrostaticLayer::integral_g0(double nu) const {
 }
 
 double HydrostaticLayer::height(double nu) const {
-  return (T / gravity) * (std::log(nu_b / nu) +
-                          2.0 * (1.0 + g.e) * (nu_b * g.g0(nu_b) - nu * g.g0(nu) + integral_g0(nu_b) - integral_g0(nu)));
+  return (T / gravity) *
+         (std::log(nu_b / nu) +
+          2.0 * (1.0 + g.e) * (nu_b * g.g0(nu_b) - nu * g.g0(nu) + integral_g0(nu_b) - integral_g0(nu)));
 }
 
 double HydrostaticLayer::volume_fraction(double z) const {

@@ -22,8 +22,7 @@ void set_shaken_layer(const SimConfig& cfg, const Grid& gr, HostView U) {
   double mass = 0.0;
   for (int k = 0; k < gr.nz; ++k) {
     const double z = (k + 0.5) * gr.dz;
-    const double n_row = layer ? std::fmax(g.number_density(hs.volume_fraction(z)), n_floor)
-                               : g.number_density(in.nu0);
+    const double n_row = layer ? std::fmax(g.number_density(hs.volume_fraction(z)), n_floor) : g.number_density(in.nu0);
     for (int j = 0; j < gr.ny; ++j)
       for (int i = 0; i < gr.nx; ++i) {
         const double n = perturbed(n_row, in.perturbation, in.seed, cell_id(gr, i, j, k));

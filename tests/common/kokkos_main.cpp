@@ -1,7 +1,7 @@
 // GoogleTest main that brackets all tests with Kokkos initialize/finalize. Listing the tests (as
 // ctest's discovery does) starts no Kokkos, so backend warnings cannot be mistaken for test names.
-#include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
 
 #include <memory>
 #include <string>

@@ -48,8 +48,7 @@ TEST_P(BadConfig, IsRejectedWithItsMessage) {
     message = e.what();
   }
   ASSERT_FALSE(message.empty()) << path << " was accepted";
-  EXPECT_NE(message.find(expected), std::string::npos)
-      << "expected: " << expected << "\n     got: " << message;
+  EXPECT_NE(message.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
   // The message is placed at a line of the file: "PATH:LINE: ...".
   ASSERT_EQ(message.rfind(path + ":", 0), 0u) << message;

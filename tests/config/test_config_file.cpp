@@ -188,8 +188,7 @@ using granhydro_test::parse_error;
 
 TEST(ConfigRoundTrip, EmptyTextGivesDefaults) {
   EXPECT_EQ(differing_members(parse(""), SimConfig{}), std::vector<std::string>{});
-  EXPECT_EQ(differing_members(parse("# only a comment\n\n[grid]\n"), SimConfig{}),
-            std::vector<std::string>{});
+  EXPECT_EQ(differing_members(parse("# only a comment\n\n[grid]\n"), SimConfig{}), std::vector<std::string>{});
 }
 
 TEST(ConfigRoundTrip, TestConfigChangesEveryMember) {
@@ -265,8 +264,7 @@ TEST(ConfigParse, EveryEnumValue) {
   EXPECT_EQ(parse("[init]\nprofile = \"hydrostatic\"").init.profile, InitProfile::hydrostatic);
   EXPECT_EQ(parse("[init]\nprofile = \"uniform\"").init.profile, InitProfile::uniform);
   // The defaults are not what the last parse of each key set, so the checks above are not vacuous.
-  EXPECT_EQ(parse("[numerics]\nintegrator = \"euler\"\nlimiter = \"minmod\"\nriemann = \"rusanov\"")
-                .numerics.riemann,
+  EXPECT_EQ(parse("[numerics]\nintegrator = \"euler\"\nlimiter = \"minmod\"\nriemann = \"rusanov\"").numerics.riemann,
             Riemann::rusanov);
 }
 
@@ -309,10 +307,8 @@ TEST(ConfigParse, CommentsWhitespaceLineEndings) {
   // Columns count from after the byte order mark, in characters (code points), as toml++ does.
   EXPECT_EQ(parse_error("\xEF\xBB\xBF[grid]\r\nnx = 0\r\n"),
             "x.toml:2:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
-  EXPECT_EQ(
-      parse_error(
-          "[output] # \xC3\xA9t\xC3\xA9\ndir = \"\xC3\xA9\" # caf\xC3\xA9\n[grid] # \xC3\xA9\nnx = 0\n"),
-      "x.toml:4:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
+  EXPECT_EQ(parse_error("[output] # \xC3\xA9t\xC3\xA9\ndir = \"\xC3\xA9\" # caf\xC3\xA9\n[grid] # \xC3\xA9\nnx = 0\n"),
+            "x.toml:4:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
   EXPECT_EQ(parse_error("[grid]\n\xC3\xA9 = 1\n").substr(0, 11), "x.toml:2:1:");
   EXPECT_EQ(parse_error("[output]\n'\xC3\xA9\xC3\xA9' = 'x'\ndir = 5\n"),
             "x.toml:2:1: unknown key 'output.\xC3\xA9\xC3\xA9' (keys of [output]: dir, snapshot_phase, "
@@ -366,21 +362,17 @@ TEST(ConfigOverrides, BadOverridesNameTheOverride) {
       {"gird.nx=3",
        "--set gird.nx=3: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, "
        "walls, floors, numerics, init, problem, run, output)"},
-      {"grid.nx=abc",
-       "--set grid.nx=abc: grid.nx = abc: must be an integer in [1, 100000] (got a bare word)"},
+      {"grid.nx=abc", "--set grid.nx=abc: grid.nx = abc: must be an integer in [1, 100000] (got a bare word)"},
       {"grid.nx=3.5", "--set grid.nx=3.5: grid.nx = 3.5: must be an integer in [1, 100000] (got a float)"},
       {"grid.nx=0", "--set grid.nx=0: grid.nx = 0 is out of range: must be an integer in [1, 100000]"},
       {"grid.nx=", "--set grid.nx=: grid.nx: missing value after '='"},
-      {"grid.nx=3 4",
-       "--set grid.nx=3 4: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4'"},
+      {"grid.nx=3 4", "--set grid.nx=3 4: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4'"},
       {"grid.Lx=\"3\"", "--set grid.Lx=\"3\": grid.Lx = \"3\": must be a number > 0 (got a string)"},
-      {"walls.slip=sticky",
-       "--set walls.slip=sticky: walls.slip = sticky: must be one of \"no_slip\", \"free_slip\""},
+      {"walls.slip=sticky", "--set walls.slip=sticky: walls.slip = sticky: must be one of \"no_slip\", \"free_slip\""},
       {"numerics.transport=yes",
        "--set numerics.transport=yes: numerics.transport = yes: must be true or false (got a bare word)"},
       {"output.dir=", "--set output.dir=: output.dir = : must be a non-empty string"},
-      {"granular.e=1.5",
-       "--set granular.e=1.5: granular.e = 1.5 is out of range: must be a number in (0, 1]"},
+      {"granular.e=1.5", "--set granular.e=1.5: granular.e = 1.5 is out of range: must be a number in (0, 1]"},
   };
   for (const auto& [override_text, expected] : cases)
     EXPECT_EQ(parse_error("", {override_text}), expected) << "--set " << override_text;
@@ -438,10 +430,8 @@ TEST(ConfigValidate, RejectsBadMembers) {
   using namespace granhydro;
   const std::vector<std::pair<std::function<void(SimConfig&)>, std::string>> cases = {
       {[](SimConfig& c) { c.grid.nx = 0; }, "grid.nx = 0 is out of range: must be an integer in [1, 100000]"},
-      {[](SimConfig& c) { c.grid.Lx = std::nan(""); },
-       "grid.Lx = nan is out of range: must be a finite number > 0"},
-      {[](SimConfig& c) { c.granular.e = 1.25; },
-       "granular.e = 1.25 is out of range: must be a number in (0, 1]"},
+      {[](SimConfig& c) { c.grid.Lx = std::nan(""); }, "grid.Lx = nan is out of range: must be a finite number > 0"},
+      {[](SimConfig& c) { c.granular.e = 1.25; }, "granular.e = 1.25 is out of range: must be a number in (0, 1]"},
       {[](SimConfig& c) { c.walls.slip = static_cast<WallSlip>(7); },
        "walls.slip holds an invalid enum value (7): must be one of \"no_slip\", \"free_slip\""},
       {[](SimConfig& c) { c.output.dir.clear(); }, "output.dir = \"\": must be a non-empty string"},
@@ -513,8 +503,7 @@ TEST(ConfigDocs, RowsShowTypesAndRanges) {
   EXPECT_NE(md.find("| `nx` | integer | `168` | [1, 100000] | cells |"), std::string::npos);
   EXPECT_NE(md.find("| `e` | float | `0.7` | (0, 1] | - |"), std::string::npos);
   EXPECT_NE(md.find("| `nu_cap` | float | `0.645` | (0, granular.nu_max) | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `slip` | string | `\"free_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"),
-            std::string::npos);
+  EXPECT_NE(md.find("| `slip` | string | `\"free_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"), std::string::npos);
   EXPECT_NE(md.find("| `transport` | boolean | `true` | `true`, `false` | - |"), std::string::npos);
   EXPECT_NE(md.find("| `dt_max` | float | `1.0` | > numerics.dt_min | t0 |"), std::string::npos);
   EXPECT_NE(md.find("| `seed` | integer | `1` | >= 0 (at most 2^63 - 1) | - |"), std::string::npos);

@@ -48,18 +48,15 @@ TEST(ConfigMessages, OutOfRangeNamesFileLineKeyAndRange) {
 }
 
 TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
-  EXPECT_EQ(
-      parse_error("[grid]\nnxx = 3\n"),
-      "x.toml:2:1: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(
-      parse_error("[grid]\ne = 0.5\n"),
-      "x.toml:2:1: unknown key 'grid.e' ('e' is a key of [granular]; keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
-      "periodic_z)");
-  EXPECT_EQ(
-      parse_error("[gird]\nnx = 3\n"),
-      "x.toml:1:2: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
-      "floors, numerics, init, problem, run, output)");
+  EXPECT_EQ(parse_error("[grid]\nnxx = 3\n"),
+            "x.toml:2:1: unknown key 'grid.nxx' (did you mean 'grid.nx'? keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
+            "periodic_z)");
+  EXPECT_EQ(parse_error("[grid]\ne = 0.5\n"),
+            "x.toml:2:1: unknown key 'grid.e' ('e' is a key of [granular]; keys of [grid]: nx, ny, nz, Lx, Ly, Lz, "
+            "periodic_z)");
+  EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
+            "x.toml:1:2: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
+            "floors, numerics, init, problem, run, output)");
   EXPECT_EQ(parse_error("[plotting]\n"),
             "x.toml:1:2: unknown section [plotting] (sections: grid, granular, drive, walls, floors, "
             "numerics, init, "
@@ -77,10 +74,9 @@ TEST(ConfigMessages, WrongTypes) {
             "x.toml:2:13: numerics.transport = 1: must be true or false (got an integer)");
   EXPECT_EQ(parse_error("[numerics]\ntransport = True\n"),
             "x.toml:2:13: numerics.transport = True: must be true or false (got a bare word)");
-  EXPECT_EQ(
-      parse_error("[walls]\nslip = free_slip\n"),
-      "x.toml:2:8: walls.slip = free_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
-      "quotes: \"free_slip\")");
+  EXPECT_EQ(parse_error("[walls]\nslip = free_slip\n"),
+            "x.toml:2:8: walls.slip = free_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
+            "quotes: \"free_slip\")");
   EXPECT_EQ(parse_error("[walls]\nslip = 1\n"),
             "x.toml:2:8: walls.slip = 1: must be one of \"no_slip\", \"free_slip\" (got an integer)");
 }
@@ -90,71 +86,60 @@ TEST(ConfigMessages, EnumsAndStrings) {
             "x.toml:2:8: walls.slip = \"sticky\": must be one of \"no_slip\", \"free_slip\"");
   EXPECT_EQ(parse_error("[numerics]\nintegrator = \"RK2\"\n"),
             "x.toml:2:14: numerics.integrator = \"RK2\": must be one of \"euler\", \"rk2\"");
-  EXPECT_EQ(parse_error("[output]\ndir = \"\"\n"),
-            "x.toml:2:7: output.dir = \"\": must be a non-empty string");
+  EXPECT_EQ(parse_error("[output]\ndir = \"\"\n"), "x.toml:2:7: output.dir = \"\": must be a non-empty string");
   EXPECT_EQ(parse_error("[output]\ndir = ''\n"), "x.toml:2:7: output.dir = '': must be a non-empty string");
   EXPECT_EQ(parse_error("[output]\ndir = \"out/run\n"),
             "x.toml:2:15: output.dir = \"out/run: invalid TOML: unterminated string (no closing quote on its "
             "line)");
-  EXPECT_EQ(
-      parse_error("[output]\ndir = \"a\\qb\"\n"),
-      "x.toml:2:10: output.dir = \"a\\qb\": invalid TOML: unknown escape sequence '\\q' (while parsing a "
-      "string)");
+  EXPECT_EQ(parse_error("[output]\ndir = \"a\\qb\"\n"),
+            "x.toml:2:10: output.dir = \"a\\qb\": invalid TOML: unknown escape sequence '\\q' (while parsing a "
+            "string)");
   // A multi-line value is quoted on one line.
   EXPECT_EQ(parse_error("[walls]\nslip = \"\"\"\nsticky\"\"\"\n"),
             "x.toml:2:8: walls.slip = \"\"\"\\nsticky\"\"\": must be one of \"no_slip\", \"free_slip\"");
 }
 
 TEST(ConfigMessages, StructureErrors) {
-  EXPECT_EQ(
-      parse_error("nx = 3\n[grid]\n"),
-      "x.toml:1:1: key 'nx' is outside any section (it belongs in [grid]); put it under a [section] header");
+  EXPECT_EQ(parse_error("nx = 3\n[grid]\n"),
+            "x.toml:1:1: key 'nx' is outside any section (it belongs in [grid]); put it under a [section] header");
   EXPECT_EQ(parse_error("[grid]\nnx = 3\nnx = 4\n"),
             "x.toml:3:6: grid.nx = 4: invalid TOML: cannot redefine existing integer 'nx' (while parsing a "
             "key-value pair)");
-  EXPECT_EQ(
-      parse_error("[grid]\n[drive]\n[grid]\n"),
-      "x.toml:3:1: invalid TOML: cannot redefine existing table 'grid' (while parsing a table header); the "
-      "line reads '[grid]'");
-  EXPECT_EQ(
-      parse_error("[grid]\nnx 32\n"),
-      "x.toml:2:4: invalid TOML: expected '=', saw '3' (while parsing a key-value pair); the line reads "
-      "'nx 32'");
+  EXPECT_EQ(parse_error("[grid]\n[drive]\n[grid]\n"),
+            "x.toml:3:1: invalid TOML: cannot redefine existing table 'grid' (while parsing a table header); the "
+            "line reads '[grid]'");
+  EXPECT_EQ(parse_error("[grid]\nnx 32\n"),
+            "x.toml:2:4: invalid TOML: expected '=', saw '3' (while parsing a key-value pair); the line reads "
+            "'nx 32'");
   EXPECT_EQ(parse_error("[grid]\nnx =\n"),
             "x.toml:2:5: grid.nx: invalid TOML: expected value, saw '\\n' (while parsing a key-value pair)");
-  EXPECT_EQ(
-      parse_error("[grid]\nnx = 3 4\n"),
-      "x.toml:2:8: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4' (while parsing a "
-      "key-value pair)");
+  EXPECT_EQ(parse_error("[grid]\nnx = 3 4\n"),
+            "x.toml:2:8: grid.nx = 3 4: invalid TOML: expected a comment or whitespace, saw '4' (while parsing a "
+            "key-value pair)");
   EXPECT_EQ(parse_error("[grid]\nnx = [1, 2]\n"),
             "x.toml:2:6: grid.nx = [1, 2]: must be an integer in [1, 100000] (got an array)");
-  EXPECT_EQ(
-      parse_error("[grid.sub]\n"),
-      "x.toml:1:7: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
-      "ny, nz, Lx, Ly, Lz, periodic_z)");
+  EXPECT_EQ(parse_error("[grid.sub]\n"),
+            "x.toml:1:7: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
+            "ny, nz, Lx, Ly, Lz, periodic_z)");
   EXPECT_EQ(parse_error("[[grid]]\n"), "x.toml:1:3: arrays of tables are not supported: [[grid]]");
-  EXPECT_EQ(
-      parse_error("[grid\n"),
-      "x.toml:1:6: invalid TOML: expected ']', saw '\\n' (while parsing a table header); the line reads "
-      "'[grid'");
-  EXPECT_EQ(
-      parse_error("[grid]\nsub.nx = 3\n"),
-      "x.toml:2:1: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
-      "ny, nz, Lx, Ly, Lz, periodic_z)");
+  EXPECT_EQ(parse_error("[grid\n"),
+            "x.toml:1:6: invalid TOML: expected ']', saw '\\n' (while parsing a table header); the line reads "
+            "'[grid'");
+  EXPECT_EQ(parse_error("[grid]\nsub.nx = 3\n"),
+            "x.toml:2:1: grid.sub: tables nested deeper than section.key are not supported (keys of [grid]: nx, "
+            "ny, nz, Lx, Ly, Lz, periodic_z)");
 }
 
 TEST(ConfigMessages, BinaryTextIsNamedByteByByte) {
-  EXPECT_EQ(
-      parse_error(std::string("[grid]\nnx = 1\0"
-                              "2\n",
-                              16)),
-      "x.toml:2:7: NUL character (byte 0x00): a config file must be UTF-8 text (is this a binary file?); "
-      "the line reads 'nx = 1\\x002'");
+  EXPECT_EQ(parse_error(std::string("[grid]\nnx = 1\0"
+                                    "2\n",
+                                    16)),
+            "x.toml:2:7: NUL character (byte 0x00): a config file must be UTF-8 text (is this a binary file?); "
+            "the line reads 'nx = 1\\x002'");
   EXPECT_EQ(parse_error("[grid] # \xC3\xA9\xE9\n"),
             "x.toml:1:11: byte 0xE9 is not valid UTF-8: a config file must be UTF-8 text (is this a binary "
             "file?); the line reads '[grid] # \\xC3\\xA9\\xE9'");
-  EXPECT_EQ(parse_error("[grid]\rnx = 1\n").substr(0, 49),
-            "x.toml:1:7: control character (byte 0x0D): a conf");
+  EXPECT_EQ(parse_error("[grid]\rnx = 1\n").substr(0, 49), "x.toml:1:7: control character (byte 0x0D): a conf");
 }
 
 TEST(ConfigMessages, ChecksAcrossKeysBlameTheLaterSetting) {

@@ -22,8 +22,7 @@ std::vector<std::string> corpus_files() {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(granhydro_test::good_config_dir(), ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".toml")
-      files.push_back(entry.path().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -57,8 +56,6 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(GoodConfigs, GoodConfig, ::testing::ValuesIn(corpus_files()), test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GoodConfig);  // an empty folder fails the test below instead
 
-TEST(GoodConfigCorpus, HasItsFiles) {
-  EXPECT_GE(corpus_files().size(), 6u) << granhydro_test::good_config_dir();
-}
+TEST(GoodConfigCorpus, HasItsFiles) { EXPECT_GE(corpus_files().size(), 6u) << granhydro_test::good_config_dir(); }
 
 }  // namespace

@@ -24,14 +24,12 @@ TEST(TomlSyntax, SyntaxErrorsSayLineAndColumn) {
   EXPECT_EQ(parse_error("[grid]\nnx = 1\n\nnz = 064\n"),
             "x.toml:4:9: grid.nz = 064: invalid TOML: leading zeroes are prohibited (while parsing a decimal "
             "integer)");
-  EXPECT_EQ(
-      parse_error("[grid]\n  nx 32\n"),
-      "x.toml:2:6: invalid TOML: expected '=', saw '3' (while parsing a key-value pair); the line reads "
-      "'nx 32'");
-  EXPECT_EQ(
-      parse_error("# a comment\n[grid\n"),
-      "x.toml:2:6: invalid TOML: expected ']', saw '\\n' (while parsing a table header); the line reads "
-      "'[grid'");
+  EXPECT_EQ(parse_error("[grid]\n  nx 32\n"),
+            "x.toml:2:6: invalid TOML: expected '=', saw '3' (while parsing a key-value pair); the line reads "
+            "'nx 32'");
+  EXPECT_EQ(parse_error("# a comment\n[grid\n"),
+            "x.toml:2:6: invalid TOML: expected ']', saw '\\n' (while parsing a table header); the line reads "
+            "'[grid'");
   // Every syntax error is placed at a line and a column of the file, on one line.
   const std::regex placed(R"(x\.toml:[0-9]+:[0-9]+: [^\n]+)");
   for (const char* text : {"[grid]\nnx = 3 4\n", "[grid]\nnx =\n", "[output]\ndir = \"a\\qb\"\n", "[grid]]\n",
@@ -43,10 +41,9 @@ TEST(TomlSyntax, SyntaxErrorsSayLineAndColumn) {
 }
 
 TEST(TomlSyntax, AnUnquotedWordGetsItsKeysMessage) {
-  EXPECT_EQ(
-      parse_error("[walls]\nslip = no_slip # the plate\n"),
-      "x.toml:2:8: walls.slip = no_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
-      "quotes: \"no_slip\")");
+  EXPECT_EQ(parse_error("[walls]\nslip = no_slip # the plate\n"),
+            "x.toml:2:8: walls.slip = no_slip: must be one of \"no_slip\", \"free_slip\" (strings are written in "
+            "quotes: \"no_slip\")");
   EXPECT_EQ(parse_error("[numerics]\ncollisional_loss = False\n"),
             "x.toml:2:20: numerics.collisional_loss = False: must be true or false (got a bare word)");
 }
@@ -73,20 +70,17 @@ TEST(TomlSyntax, NonAsciiOnlyInStringsAndComments) {
 // ---- unknown names -----------------------------------------------------------------------
 
 TEST(TomlSyntax, UnknownNamesSuggestTheClosest) {
-  EXPECT_TRUE(
-      contains(parse_error("[numerics]\ncfl_difusive = 0.3\n"),
-               "x.toml:2:1: unknown key 'numerics.cfl_difusive' (did you mean 'numerics.cfl_diffusive'?"));
+  EXPECT_TRUE(contains(parse_error("[numerics]\ncfl_difusive = 0.3\n"),
+                       "x.toml:2:1: unknown key 'numerics.cfl_difusive' (did you mean 'numerics.cfl_diffusive'?"));
   EXPECT_TRUE(contains(parse_error("[init]\nseeed = 3\n"), "(did you mean 'init.seed'?"));
   EXPECT_TRUE(contains(parse_error("[drive]\ngamma = 2\n"), "(did you mean 'drive.Gamma'?"));
   EXPECT_TRUE(contains(parse_error("[numeric]\ncfl = 0.3\n"),
                        "x.toml:1:2: unknown section [numeric] (did you mean [numerics]?"));
-  EXPECT_TRUE(
-      contains(parse_error("numerics.cfl_diffusiv = 0.3\n"),
-               "x.toml:1:10: unknown key 'numerics.cfl_diffusiv' (did you mean 'numerics.cfl_diffusive'?"));
+  EXPECT_TRUE(contains(parse_error("numerics.cfl_diffusiv = 0.3\n"),
+                       "x.toml:1:10: unknown key 'numerics.cfl_diffusiv' (did you mean 'numerics.cfl_diffusive'?"));
   // The first problem in reading order is reported, whatever order toml++ keeps its tables in.
   EXPECT_TRUE(contains(parse_error("[run]\ncycles = -1\n[grid]\nnxx = 3\n"), "x.toml:2:10: run.cycles = -1"));
-  EXPECT_TRUE(
-      contains(parse_error("[run]\ncyles = 1\n[grid]\nnx = 0\n"), "x.toml:2:1: unknown key 'run.cyles'"));
+  EXPECT_TRUE(contains(parse_error("[run]\ncyles = 1\n[grid]\nnx = 0\n"), "x.toml:2:1: unknown key 'run.cyles'"));
 }
 
 // ---- TOML beyond key = value is legal syntax ----------------------------------------------
@@ -113,8 +107,7 @@ TEST(TomlSyntax, TablesAndKeysOfEverySpelling) {
 }
 
 TEST(TomlSyntax, NumbersOfEverySpelling) {
-  const SimConfig c =
-      parse("[grid]\nnx = 0x40\nny = 0o7\nnz = 0b1010\nLx = 1_000\n[drive]\nGamma = +2.5e0\n");
+  const SimConfig c = parse("[grid]\nnx = 0x40\nny = 0o7\nnz = 0b1010\nLx = 1_000\n[drive]\nGamma = +2.5e0\n");
   EXPECT_EQ(c.grid.nx, 64);
   EXPECT_EQ(c.grid.ny, 7);
   EXPECT_EQ(c.grid.nz, 10);
@@ -129,10 +122,9 @@ TEST(TomlSyntax, NothingDeeperThanSectionKey) {
             "x.toml:2:6: grid.nx = [64, 128]: must be an integer in [1, 100000] (got an array)");
   EXPECT_EQ(parse_error("[grid]\nnx = { value = 64 }\n"),
             "x.toml:2:6: grid.nx = { value = 64 }: must be an integer in [1, 100000] (got a table)");
-  EXPECT_EQ(
-      parse_error("[grid.refine]\nlevel = 2\n"),
-      "x.toml:1:7: grid.refine: tables nested deeper than section.key are not supported (keys of [grid]: "
-      "nx, ny, nz, Lx, Ly, Lz, periodic_z)");
+  EXPECT_EQ(parse_error("[grid.refine]\nlevel = 2\n"),
+            "x.toml:1:7: grid.refine: tables nested deeper than section.key are not supported (keys of [grid]: "
+            "nx, ny, nz, Lx, Ly, Lz, periodic_z)");
   EXPECT_EQ(parse_error("grid.n.x = 2\n"),
             "x.toml:1:6: grid.n.x: tables nested deeper than section.key are not supported (did you mean "
             "'grid.nx'?)");
@@ -168,18 +160,17 @@ TEST(TomlOverrides, TakeTomlValues) {
 }
 
 TEST(TomlOverrides, BadValuesNameTheKey) {
-  EXPECT_EQ(
-      parse_error("", {"numerics.cfl=0.2.5"}),
-      "--set numerics.cfl=0.2.5: numerics.cfl = 0.2.5: invalid TOML: expected decimal digit or exponent, "
-      "saw '.' (while parsing a floating-point number)");
+  EXPECT_EQ(parse_error("", {"numerics.cfl=0.2.5"}),
+            "--set numerics.cfl=0.2.5: numerics.cfl = 0.2.5: invalid TOML: expected decimal digit or exponent, "
+            "saw '.' (while parsing a floating-point number)");
   EXPECT_EQ(parse_error("", {"grid.periodic_z=\"yes\""}),
             "--set grid.periodic_z=\"yes\": grid.periodic_z = \"yes\": must be true or false (got a string)");
   EXPECT_EQ(parse_error("", {"grid.periodic_z=TRUE"}),
             "--set grid.periodic_z=TRUE: grid.periodic_z = TRUE: must be true or false (got a bare word)");
   EXPECT_EQ(parse_error("", {"numerics.cfl=[0.1]"}),
             "--set numerics.cfl=[0.1]: numerics.cfl = [0.1]: must be a number in (0, 1] (got an array)");
-  EXPECT_TRUE(contains(parse_error("", {"output.dir='open"}),
-                       "--set output.dir='open: output.dir = 'open: invalid TOML: "));
+  EXPECT_TRUE(
+      contains(parse_error("", {"output.dir='open"}), "--set output.dir='open: output.dir = 'open: invalid TOML: "));
   EXPECT_EQ(parse_error("", {"grid.nx=1\n[run]"}),
             "--set grid.nx=1\\n[run]: grid.nx = 1\\n[run]: invalid TOML: unexpected text after the value");
 }
@@ -187,16 +178,13 @@ TEST(TomlOverrides, BadValuesNameTheKey) {
 // ---- the run must end --------------------------------------------------------------------
 
 TEST(RunEnd, NothingToRunIsRefused) {
-  EXPECT_EQ(
-      parse_error("[run]\ncycles = 0\n"),
-      "x.toml:2:10: nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end "
-      "> 0 or run.max_steps > 0");
+  EXPECT_EQ(parse_error("[run]\ncycles = 0\n"),
+            "x.toml:2:10: nothing to run: set run.cycles > 0 (with drive.Gamma > 0 and drive.g > 0), run.t_end "
+            "> 0 or run.max_steps > 0");
   // Blamed on the last of the settings involved: here the override.
-  EXPECT_TRUE(
-      contains(parse_error("[run]\ncycles = 5\n", {"drive.Gamma=0"}), "--set drive.Gamma=0: nothing to run"));
-  EXPECT_EQ(
-      parse_error("[drive]\nfstar = 0.5\n[run]\nmax_steps = 10\n", {"drive.g=0"}),
-      "--set drive.g=0: run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
+  EXPECT_TRUE(contains(parse_error("[run]\ncycles = 5\n", {"drive.Gamma=0"}), "--set drive.Gamma=0: nothing to run"));
+  EXPECT_EQ(parse_error("[drive]\nfstar = 0.5\n[run]\nmax_steps = 10\n", {"drive.g=0"}),
+            "--set drive.g=0: run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
   SimConfig c;
   c.run.cycles = 0;
   EXPECT_EQ(error_of([&] { granhydro::validate(c); }),

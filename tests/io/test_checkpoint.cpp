@@ -104,8 +104,8 @@ void reseal(const std::string& path) {
   mix(bytes.size() - 512);
   char header[512] = {};
   std::snprintf(header, sizeof header,
-                "granhydro checkpoint\nheader_version 1\nfile_bytes %zu\nfnv1a64_words %016llx\n",
-                bytes.size(), static_cast<unsigned long long>(h));
+                "granhydro checkpoint\nheader_version 1\nfile_bytes %zu\nfnv1a64_words %016llx\n", bytes.size(),
+                static_cast<unsigned long long>(h));
   std::memcpy(bytes.data(), header, sizeof header);
   granhydro::testing::write_bytes(path, bytes);
 }
@@ -224,8 +224,8 @@ TEST(Checkpoint, TruncatedFileThrows) {
   granhydro::write_checkpoint(path, sample_state());
   const std::vector<char> bytes = granhydro::testing::read_bytes(path);
   ASSERT_GT(bytes.size(), 1000u);
-  for (const std::size_t keep : {bytes.size() / 2, std::size_t{8}, std::size_t{100}, bytes.size() / 4,
-                                 3 * bytes.size() / 4, bytes.size() - 1}) {
+  for (const std::size_t keep :
+       {bytes.size() / 2, std::size_t{8}, std::size_t{100}, bytes.size() / 4, 3 * bytes.size() / 4, bytes.size() - 1}) {
     const std::string cut = dir.file("cut" + std::to_string(keep) + ".h5");
     granhydro::testing::write_bytes(cut, std::vector<char>(bytes.begin(), bytes.begin() + keep));
     const std::string msg = read_error(cut);
@@ -300,10 +300,8 @@ TEST(Checkpoint, StartsWithAPlainTextHeader) {
   granhydro::write_checkpoint(path, sample_state());
   const std::vector<char> bytes = granhydro::testing::read_bytes(path);
   const std::string head(bytes.begin(), bytes.begin() + 64);
-  EXPECT_EQ(
-      head.rfind("granhydro checkpoint\nheader_version 1\nfile_bytes " + std::to_string(bytes.size()) + "\n",
-                 0),
-      0u)
+  EXPECT_EQ(head.rfind("granhydro checkpoint\nheader_version 1\nfile_bytes " + std::to_string(bytes.size()) + "\n", 0),
+            0u)
       << head;
 }
 

@@ -76,6 +76,5 @@ TEST(CsvLog, FullDiskIsAnIoError) {
   granhydro::testing::TempDir dir;
   CsvLog log(dir.file("log.csv"), {"step", "time", "x", "bound"}, -1);
   const granhydro::testing::FileSizeLimit limit(64);
-  EXPECT_THROW(
-      for (int s = 0; s < 100; ++s) log.write(row(s)), IoError);
+  EXPECT_THROW(for (int s = 0; s < 100; ++s) log.write(row(s)), IoError);
 }

@@ -129,8 +129,7 @@ TEST(Snapshot, FieldSizeMismatchThrowsAndWritesNothing) {
   const GridShape g = grid753();
   auto fields = sample_fields(g);
   fields[1].data.pop_back();
-  const std::string msg =
-      io_error_message([&] { granhydro::write_snapshot(path, g, sample_meta(), fields); });
+  const std::string msg = io_error_message([&] { granhydro::write_snapshot(path, g, sample_meta(), fields); });
   EXPECT_NE(msg.find("'ux'"), std::string::npos) << msg;
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_FALSE(granhydro::testing::exists(path));
@@ -208,8 +207,7 @@ TEST(Xdmf, SeriesNamesEveryFieldWithCellShapeAndNodeTopology) {
   TempDir dir;
   const std::string xmf = dir.file("series.xmf");
   const GridShape g = grid753();
-  granhydro::write_xdmf_series(xmf, g,
-                               {SeriesEntry{"a.h5", 0.0, {"nu", "T"}}, SeriesEntry{"b.h5", 0.1, {"nu"}}});
+  granhydro::write_xdmf_series(xmf, g, {SeriesEntry{"a.h5", 0.0, {"nu", "T"}}, SeriesEntry{"b.h5", 0.1, {"nu"}}});
   EXPECT_FALSE(granhydro::testing::exists(xmf + ".tmp"));
   const std::vector<char> bytes = granhydro::testing::read_bytes(xmf);
   const std::string text(bytes.begin(), bytes.end());

@@ -47,8 +47,7 @@ std::vector<HostField> analytic_fields(const GridShape& g, double t) {
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const double x = (i + 0.5) * g.dx, y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;
-        f[0].data.push_back(0.3 + (0.2 * std::sin(2 * kPi * x / lx) + 0.05) * std::cos(kPi * z / lz) +
-                            0.1 * t);
+        f[0].data.push_back(0.3 + (0.2 * std::sin(2 * kPi * x / lx) + 0.05) * std::cos(kPi * z / lz) + 0.1 * t);
         f[1].data.push_back(1 + x + 10 * y + 100 * z + t);
         f[2].data.push_back(i + 100.0 * j + 10000.0 * k);
       }

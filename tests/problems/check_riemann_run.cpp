@@ -53,9 +53,7 @@ test::GasState gas(const Granular& g, const FlowState& s, int dir) {
   return {n, component(s, dir), n * s.T * g.chi(s.nu)};
 }
 
-bool same(const test::GasState& a, const test::GasState& b) {
-  return a.rho == b.rho && a.u == b.u && a.p == b.p;
-}
+bool same(const test::GasState& a, const test::GasState& b) { return a.rho == b.rho && a.u == b.u && a.p == b.p; }
 
 int check_exact(const SimConfig& c, const std::string& dir, const Snapshot& last, double tol) {
   const Granular g = c.granular;
@@ -73,8 +71,8 @@ int check_exact(const SimConfig& c, const std::string& dir, const Snapshot& last
   const test::ExactRiemann exact(gl, gr, 5.0 / 3.0), mirror(gr, gl, 5.0 / 3.0);
   // The window is [x0 - w, x0 + w]; the mirror, at x = 0 = L, has the right state below it (x < L)
   // and the left state above it (x > 0).
-  if (!same(exact.sample(-w / t), gl) || !same(exact.sample(w / t), gr) ||
-      !same(mirror.sample((x0 - w) / t), gl) || !same(mirror.sample(-(L[d] - x0 - w) / t), gr))
+  if (!same(exact.sample(-w / t), gl) || !same(exact.sample(w / t), gr) || !same(mirror.sample((x0 - w) / t), gl) ||
+      !same(mirror.sample(-(L[d] - x0 - w) / t), gr))
     return refuse("waves have crossed the window's edges by t = " + std::to_string(t) + ": shorten run.t_end");
   const std::vector<double> nu = read_snapshot_field(dir + "/" + last.file, "nu");
   const double dx = L[d] / n[d];
@@ -109,8 +107,8 @@ int check_positive(const std::string& dir, const std::vector<Snapshot>& snaps, d
       T_min = std::fmin(T_min, T[c]);
     }
   }
-  std::printf("%zu snapshots positive: smallest nu = %.4g (%.4g of the left state), smallest T = %.4g\n",
-              snaps.size(), nu_min, nu_min / nu_left, T_min);
+  std::printf("%zu snapshots positive: smallest nu = %.4g (%.4g of the left state), smallest T = %.4g\n", snaps.size(),
+              nu_min, nu_min / nu_left, T_min);
   return 0;
 }
 

@@ -83,7 +83,7 @@ TEST(ShakenLayer, HydrostaticLayerHoldsTheLayersMass) {
   for (int k = 0; k < 64; ++k)
     for (int i = 0; i < 4; ++i) mass += s.n(i, 0, k) * s.grid.cell_volume();
   EXPECT_NEAR(mass, c.drive.H * 4.0, 1e-12 * mass);  // H particles per unit area
-  EXPECT_GT(s.n(0, 0, 0), s.n(0, 0, 32));             // denser at the plate
+  EXPECT_GT(s.n(0, 0, 0), s.n(0, 0, 32));            // denser at the plate
 }
 
 // The interface is a plane normal to `direction`: every cell whose centre lies below `position`

@@ -48,8 +48,9 @@ int run_column(const std::string& dir, int history_steps, double cycles = 3, con
   char tmpl[] = "/tmp/granhydro_cycles_XXXXXX";
   const std::string root = mkdtemp(tmpl);
   std::ofstream(root + "/c.toml") << "[grid]\nnx = 1\nny = 1\nnz = 40\nLx = 1\nLy = 1\nLz = 40\n"
-                                     "[drive]\nGamma = 3.0\n[run]\ncycles = " << cycles << "\n[output]\ndir = \""
-                                  << dir << "\"\nhistory_steps = " << history_steps << "\ncheckpoint_cycles = 0\n";
+                                     "[drive]\nGamma = 3.0\n[run]\ncycles = "
+                                  << cycles << "\n[output]\ndir = \"" << dir << "\"\nhistory_steps = " << history_steps
+                                  << "\ncheckpoint_cycles = 0\n";
   RunOptions o;
   o.config_path = root + "/c.toml";
   o.overrides = {"run.max_steps=" + std::to_string(max_steps)};

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/eos_program.hpp"
 #include "granhydro/driver/simulation.hpp"
-#include "granhydro/config/config_file.hpp"
 
 using namespace granhydro;
 
@@ -61,7 +61,7 @@ std::map<std::string, double> solver_values(SimConfig c, double nu, double T) {
     s.T = T;
     return s;
   });
-  return {{"p", sim.primitive(PP)[0]},    {"c", sim.primitive(PC)[0]},       {"mu", sim.primitive(PMU)[0]},
+  return {{"p", sim.primitive(PP)[0]},        {"c", sim.primitive(PC)[0]},       {"mu", sim.primitive(PMU)[0]},
           {"lambda", sim.primitive(PLAM)[0]}, {"kappa", sim.primitive(PKAP)[0]}, {"gamma", sim.primitive(PGAM)[0]}};
 }
 

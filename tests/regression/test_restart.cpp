@@ -36,7 +36,8 @@ void write_config(const std::string& path, const std::string& out_dir) {
   f << "[grid]\nnx = 24\nnz = 48\nLx = 24\nLz = 24\n"
        "[init]\nperturbation = 0.02\nseed = 11\n"
        "[run]\ncycles = 50\n"
-       "[output]\ndir = \"" << out_dir << "\"\nsnapshot_phase = 0.02\nhistory_steps = 10\ncheckpoint_cycles = 0\n";
+       "[output]\ndir = \""
+    << out_dir << "\"\nsnapshot_phase = 0.02\nhistory_steps = 10\ncheckpoint_cycles = 0\n";
 }
 
 }  // namespace

@@ -50,10 +50,9 @@ TEST(Granular, DiluteLimitsOfTransportAndLoss) {
   const Granular g = bd11();
   const double T = 0.8, nu = 1e-9, n = g.number_density(nu);
   const auto t = g.transport(n, T);
-  EXPECT_LT(rel(t.mu, 5.0 / 16.0 * std::sqrt(T / kPi)), 1e-7);          // Chapman-Enskog mu0
-  EXPECT_LT(rel(t.kappa, 75.0 / 64.0 * std::sqrt(T / kPi)), 1e-7);      // Chapman-Enskog kappa0
-  EXPECT_LT(rel(g.collisional_loss(n, T), 2.0 * std::sqrt(kPi) * (1 - 0.49) * n * n * std::pow(T, 1.5)),
-            1e-7);
+  EXPECT_LT(rel(t.mu, 5.0 / 16.0 * std::sqrt(T / kPi)), 1e-7);      // Chapman-Enskog mu0
+  EXPECT_LT(rel(t.kappa, 75.0 / 64.0 * std::sqrt(T / kPi)), 1e-7);  // Chapman-Enskog kappa0
+  EXPECT_LT(rel(g.collisional_loss(n, T), 2.0 * std::sqrt(kPi) * (1 - 0.49) * n * n * std::pow(T, 1.5)), 1e-7);
   EXPECT_LT(t.lambda / t.mu, 1e-8);
   // Prandtl number c_p mu / kappa with c_p = 5/2 per particle (M = 1)
   EXPECT_LT(rel(2.5 * t.mu / t.kappa, 2.0 / 3.0), 1e-7);

@@ -1,7 +1,7 @@
 // The constitutive model evaluated inside a parallel_for on the default execution space equals the
 // host evaluation: proves the functions are device-callable (and compiled as such under CUDA).
-#include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
 
 #include "granhydro/compat.hpp"
 #include "granhydro/config/run_config.hpp"
@@ -40,8 +40,8 @@ TEST(GranularDevice, KernelValuesMatchHost) {
   for (int i = 0; i < N; ++i) {
     const double nu = 1e-4 + 0.64 * i / (N - 1.0), n = g.number_density(nu), T = 0.05 + 0.01 * i;
     const auto t = g.transport(n, T);
-    const double ref[K] = {g.g0(nu), g.chi(nu), g.dchi_dnu(nu), g.pressure(n, T), g.sound_speed(n, T),
-                           t.mu, t.lambda, t.kappa, g.collisional_loss(n, T)};
+    const double ref[K] = {g.g0(nu), g.chi(nu), g.dchi_dnu(nu), g.pressure(n, T),        g.sound_speed(n, T),
+                           t.mu,     t.lambda,  t.kappa,        g.collisional_loss(n, T)};
     for (int k = 0; k < K; ++k) EXPECT_NEAR(h(i, k), ref[k], 1e-12 * std::fabs(ref[k])) << i << "," << k;
   }
 }

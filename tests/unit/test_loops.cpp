@@ -1,7 +1,7 @@
 // The loop launcher (mesh/loops.hpp): the pattern follows the execution space, and every cell of a
 // box is visited exactly once whichever pattern runs.
-#include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
 
 #include "granhydro/mesh/loops.hpp"
 

@@ -19,7 +19,10 @@ TEST(MassFraction, EqualsTheSortedExactValue) {
   c.drive.Gamma = 0.0;
   Simulation sim(c);
   unsigned s = 12345;
-  auto rnd = [&s] { s = s * 1103515245u + 12345u; return double(s % 1000003u) / 1000003.0; };
+  auto rnd = [&s] {
+    s = s * 1103515245u + 12345u;
+    return double(s % 1000003u) / 1000003.0;
+  };
   sim.set_state([&](double, double, double) {
     PointState p;
     p.n = 0.01 + rnd();

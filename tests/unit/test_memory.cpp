@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "granhydro/driver/memory.hpp"
 #include "granhydro/config/config_file.hpp"
+#include "granhydro/driver/memory.hpp"
 #include "granhydro/mesh/fields.hpp"
 
 using namespace granhydro;
@@ -23,8 +23,10 @@ struct AvailableOverride {
     setenv("GRANHYDRO_MEMORY_AVAILABLE", bytes, 1);
   }
   ~AvailableOverride() {
-    if (had_) setenv("GRANHYDRO_MEMORY_AVAILABLE", old_.c_str(), 1);
-    else unsetenv("GRANHYDRO_MEMORY_AVAILABLE");
+    if (had_)
+      setenv("GRANHYDRO_MEMORY_AVAILABLE", old_.c_str(), 1);
+    else
+      unsetenv("GRANHYDRO_MEMORY_AVAILABLE");
   }
   bool had_ = false;
   std::string old_;
@@ -67,8 +69,9 @@ TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
   } catch (const ConfigError& e) {
     msg = e.what();
   }
-  EXPECT_NE(msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 476 PiB of memory (solver arrays 370 PiB"),
-            std::string::npos)
+  EXPECT_NE(
+      msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 476 PiB of memory (solver arrays 370 PiB"),
+      std::string::npos)
       << msg;
   EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;
   EXPECT_NO_THROW(check_memory(grid_config(64, 1, 64)));

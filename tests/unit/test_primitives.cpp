@@ -1,13 +1,13 @@
 // The primitives kernel (chunked and vectorised on host backends) against the pointwise model, on
 // rows longer than one chunk with floors, a cell past the cap and the ordinary cells mixed in.
-#include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
 
 #include <cmath>
 
 #include "granhydro/config/run_config.hpp"
-#include "granhydro/physics/granular.hpp"
 #include "granhydro/numerics/primitives.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace {
 using namespace granhydro;
@@ -26,7 +26,9 @@ TEST(Primitives, AgreeWithTheModelCellByCellAndCountTheFloors) {
   auto state = [&](int i, int j, int k, double& nu, double& T, double u[3]) {
     nu = 1e-5 + 0.62 * ((i * 7 + j * 3 + k * 11) % 97) / 96.0;
     T = 1e-4 * (1 + (i * 5 + j) % 13);
-    u[0] = 0.01 * ((i % 5) - 2); u[1] = 0.02 * (j - 1); u[2] = -0.005 * k;
+    u[0] = 0.01 * ((i % 5) - 2);
+    u[1] = 0.02 * (j - 1);
+    u[2] = -0.005 * k;
   };
   int n_floor_cells = 0, T_floor_cells = 0, cap_cells = 0;
   for (int k = 0; k < grid.nz; ++k)
@@ -34,9 +36,18 @@ TEST(Primitives, AgreeWithTheModelCellByCellAndCountTheFloors) {
       for (int i = 0; i < grid.nx; ++i) {
         double nu, T, u[3];
         state(i, j, k, nu, T, u);
-        if (i == 70 && j == 1) { nu = 1e-8; ++n_floor_cells; }       // below the volume-fraction floor
-        if (i == 3 && j == 2) { T = 1e-12; ++T_floor_cells; }        // below the temperature floor
-        if (i == 140 && j == 0 && k == 1) { nu = 0.66; ++cap_cells; } // past the cap
+        if (i == 70 && j == 1) {
+          nu = 1e-8;
+          ++n_floor_cells;
+        }  // below the volume-fraction floor
+        if (i == 3 && j == 2) {
+          T = 1e-12;
+          ++T_floor_cells;
+        }  // below the temperature floor
+        if (i == 140 && j == 0 && k == 1) {
+          nu = 0.66;
+          ++cap_cells;
+        }  // past the cap
         const double n = g.number_density(nu);
         const int I = i + grid.gx, J = j + grid.gy, K = k + grid.gz;
         U(IDN, K, J, I) = n;
@@ -61,11 +72,13 @@ TEST(Primitives, AgreeWithTheModelCellByCellAndCountTheFloors) {
         const double T = i == 3 && j == 2 ? floors.T_floor
                                           : (U1(IEN, K, J, I) - 0.5 * n * (ux * ux + uy * uy + uz * uz)) / (1.5 * n);
         const Transport t = g.transport(n, T);
-        const double ref[kNPrim] = {n, ux, uy, uz, T, g.pressure(n, T), g.sound_speed(n, T),
-                                    t.mu, t.lambda, t.kappa, g.collisional_loss(n, T)};
+        const double ref[kNPrim] = {
+            n, ux, uy, uz, T, g.pressure(n, T), g.sound_speed(n, T), t.mu, t.lambda, t.kappa, g.collisional_loss(n, T)};
         for (int v = 0; v < kNPrim; ++v) {
-          if (v >= PVX && v <= PVZ && ref[v] == 0.0) EXPECT_EQ(W(v, K, J, I), 0.0);
-          else EXPECT_LT(rel(W(v, K, J, I), ref[v]), 1e-12) << v << " at " << i << " " << j << " " << k;
+          if (v >= PVX && v <= PVZ && ref[v] == 0.0)
+            EXPECT_EQ(W(v, K, J, I), 0.0);
+          else
+            EXPECT_LT(rel(W(v, K, J, I), ref[v]), 1e-12) << v << " at " << i << " " << j << " " << k;
         }
       }
   // the floored cells hold the floor values

@@ -19,8 +19,8 @@ double rkl2_scalar(int s, double z) {
   Y[1] = Y[0] + rkl2_coefficients(s, 1).mu_tilde * M0;
   for (int j = 2; j <= s; ++j) {
     const Rkl2Coefficients c = rkl2_coefficients(s, j);
-    Y[j] = c.mu * Y[j - 1] + c.nu * Y[j - 2] + (1 - c.mu - c.nu) * Y[0] + c.mu_tilde * z * Y[j - 1] +
-           c.gamma_tilde * M0;
+    Y[j] =
+        c.mu * Y[j - 1] + c.nu * Y[j - 2] + (1 - c.mu - c.nu) * Y[0] + c.mu_tilde * z * Y[j - 1] + c.gamma_tilde * M0;
   }
   return Y[s];
 }

@@ -63,7 +63,10 @@ class ExactRiemann {
       double dL, dR;
       const double f = f_side(p, L_, dL) + f_side(p, R_, dR) + (R_.u - L_.u);
       const double next = std::fmax(p - f / (dL + dR), 1e-12 * p);
-      if (std::fabs(next - p) < 1e-15 * p) { p = next; break; }
+      if (std::fabs(next - p) < 1e-15 * p) {
+        p = next;
+        break;
+      }
       p = next;
     }
     ps_ = p;

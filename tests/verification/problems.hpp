@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "granhydro/driver/simulation.hpp"
 #include "granhydro/config/config_file.hpp"
+#include "granhydro/driver/simulation.hpp"
 
 // The repository's configs/ folder (set by tests/CMakeLists.txt).
 #ifndef GRANHYDRO_CONFIGS

@@ -52,7 +52,8 @@ TEST(Haff, Rk2WithinHalfPercentToFiveT0) {
 TEST(Haff, ObservedTimeOrder) {
   const Granular g = SimConfig{}.granular;
   const double t0 = 1.0 / (4.0 / std::sqrt(kPi) * (1 - g.e * g.e) * g.G(kNu));
-  const double e1 = haff_error(Integrator::euler, 0.1 * t0, 2 * t0), e2 = haff_error(Integrator::euler, 0.05 * t0, 2 * t0);
+  const double e1 = haff_error(Integrator::euler, 0.1 * t0, 2 * t0),
+               e2 = haff_error(Integrator::euler, 0.05 * t0, 2 * t0);
   const double r1 = haff_error(Integrator::rk2, 0.1 * t0, 2 * t0), r2 = haff_error(Integrator::rk2, 0.05 * t0, 2 * t0);
   const double p_euler = std::log2(e1 / e2), p_rk2 = std::log2(r1 / r2);
   EXPECT_NEAR(p_euler, 1.0, 0.15);

@@ -132,7 +132,7 @@ TEST(Positivity, ColdGasThrownAtThePlateConservesMassAndEnergyToRoundOff) {
 // failed attempt counted, and stay exactly conservative.
 TEST(Positivity, StepsPastTheFallbacksCflConditionAreRetakenWithHalfTheDt) {
   SimConfig c = cold_gas_column();
-  c.numerics.cfl = 3.0;             // not allowed in a config file (cfl <= 1): a test hook
+  c.numerics.cfl = 3.0;  // not allowed in a config file (cfl <= 1): a test hook
   c.numerics.positivity_cfl = 3.0;
   Simulation sim(c);
   throw_cold_gas_at_the_plate(sim);

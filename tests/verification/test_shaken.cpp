@@ -9,10 +9,9 @@
 
 using namespace granhydro;
 
-
 TEST(Shaken, ColumnLeavesAndHitsThePlateEveryCycleFor20Cycles) {
   Simulation sim(test::verification_config("shaken_column.toml"));  // dz = sigma/2
-  const double P = sim.plate().period(), weight = 5.4;  // H particles per unit area, g = 1
+  const double P = sim.plate().period(), weight = 5.4;              // H particles per unit area, g = 1
   constexpr int kSamples = 40;
   for (int cycle = 0; cycle < 20; ++cycle) {
     double p_min = 1e300, p_max = 0, ma_max = 0, z_max = 0;
@@ -30,8 +29,10 @@ TEST(Shaken, ColumnLeavesAndHitsThePlateEveryCycleFor20Cycles) {
       }
       z_max = std::fmax(z_max, zm / m);
     }
-    std::printf("cycle %2d: plate pressure/weight in [%.3g, %.3g], max centre of mass %.2f, Ma(1%% mass) %.2f, "
-                "steps %ld\n", cycle, p_min, p_max, z_max, ma_max, sim.steps());
+    std::printf(
+        "cycle %2d: plate pressure/weight in [%.3g, %.3g], max centre of mass %.2f, Ma(1%% mass) %.2f, "
+        "steps %ld\n",
+        cycle, p_min, p_max, z_max, ma_max, sim.steps());
     std::fflush(stdout);
     EXPECT_LT(p_min, 0.05) << "the layer did not leave the plate in cycle " << cycle;
     EXPECT_GT(p_max, 1.0) << "the layer did not land in cycle " << cycle;
@@ -62,14 +63,16 @@ TEST(Shaken, ImpactIsSupersonicJustAboveTheCompressedLayer) {
     int k_ma = 0;  // the densest supersonic cell (ignores the dilute gas far above)
     double n_ma = 0;
     for (size_t k = 0; k < n.size(); ++k)
-      if (std::fabs(u[k]) / c[k] > 1.0 && n[k] > n_ma) { n_ma = n[k]; k_ma = int(k); }
+      if (std::fabs(u[k]) / c[k] > 1.0 && n[k] > n_ma) {
+        n_ma = n[k];
+        k_ma = int(k);
+      }
     z_best = (k_ma + 0.5) * 0.5;
     z_dense = (k_dense + 0.5) * 0.5;
   }
-  std::printf("largest 1%%-mass Ma %.2f; densest supersonic cell at z = %.2f, dense layer top at z = %.2f\n",
-              best, z_best, z_dense);
+  std::printf("largest 1%%-mass Ma %.2f; densest supersonic cell at z = %.2f, dense layer top at z = %.2f\n", best,
+              z_best, z_dense);
   EXPECT_GT(best, 1.0);
   EXPECT_GT(z_best, z_dense);
   EXPECT_LT(z_best, z_dense + 10.0);
 }
-

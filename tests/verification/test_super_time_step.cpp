@@ -36,7 +36,8 @@ struct StepStats {
 StepStats advance(Simulation& sim, double t_end) {
   StepStats st;
   while (sim.time() < t_end * (1 - 1e-12)) {
-    const double explicit_limit = sim.config().numerics.cfl_diffusive * std::fmin(sim.limits().viscous, sim.limits().thermal);
+    const double explicit_limit =
+        sim.config().numerics.cfl_diffusive * std::fmin(sim.limits().viscous, sim.limits().thermal);
     sim.step_towards(t_end);
     if (sim.steps() > 1) st.ratio = std::fmax(st.ratio, sim.last_dt_taken() / explicit_limit);
     st.stages = std::max(st.stages, sim.last_step().sts_stages);
@@ -47,8 +48,8 @@ StepStats advance(Simulation& sim, double t_end) {
 enum class Mode { shear, heat };
 
 // The mode's amplitude at t_end (fixed dt = dt_max when given) and the closed-form rate.
-double mode_amplitude(Mode m, double t_end, double dt_max, double* rate, StepStats* st = nullptr,
-                      int fixed_stages = 0, Parabolic parabolic = Parabolic::rkl2) {
+double mode_amplitude(Mode m, double t_end, double dt_max, double* rate, StepStats* st = nullptr, int fixed_stages = 0,
+                      Parabolic parabolic = Parabolic::rkl2) {
   SimConfig c = mode_box(dt_max, fixed_stages);
   c.numerics.parabolic = parabolic;
   Simulation sim(c);
@@ -211,8 +212,8 @@ TEST(SuperTimeStep, ShakenColumnAgreesWithTheExplicitScheme) {
   ASSERT_EQ(sts.size(), size_t(cycles));
   for (int c = 6; c < cycles; ++c) {
     std::printf("cycle %d: take-off %.4f vs %.4f, landing %.4f vs %.4f, Ma_max %.3f vs %.3f, steps %ld vs %ld\n", c,
-                ex[c].takeoff_phase, sts[c].takeoff_phase, landing(ex[c]), landing(sts[c]), ex[c].ma_max,
-                sts[c].ma_max, ex[c].steps, sts[c].steps);
+                ex[c].takeoff_phase, sts[c].takeoff_phase, landing(ex[c]), landing(sts[c]), ex[c].ma_max, sts[c].ma_max,
+                ex[c].steps, sts[c].steps);
     EXPECT_NEAR(sts[c].takeoff_phase, ex[c].takeoff_phase, 0.02 * ex[c].takeoff_phase) << c;
     EXPECT_NEAR(landing(sts[c]), landing(ex[c]), 0.02 * landing(ex[c])) << c;
     EXPECT_NEAR(sts[c].ma_max, ex[c].ma_max, 0.02 * ex[c].ma_max) << c;

@@ -7,19 +7,18 @@
 #include <cstdint>
 #include <string>
 
-
 namespace granhydro {
 
-enum class Integrator { euler, rk2 };       // forward Euler (BD11's first order) or SSP-RK2 (Heun)
+enum class Integrator { euler, rk2 };  // forward Euler (BD11's first order) or SSP-RK2 (Heun)
 // How the Navier-Stokes stress and heat flux advance: inside every stage of the integrator (dt then
 // obeys their explicit limits), or by RKL2 super-time-stepping, Strang-split around the hyperbolic
 // step (numerics/super_time_step.hpp), with the collisional loss integrated exactly per cell.
 enum class Parabolic { explicit_stages, rkl2 };
-enum class Limiter { minmod, mc };          // slope limiter of the MUSCL reconstruction
-enum class Riemann { hll, rusanov };        // approximate Riemann flux of the inviscid part
-enum class WallSlip { no_slip, free_slip }; // tangential velocity condition at plate and ceiling
+enum class Limiter { minmod, mc };                // slope limiter of the MUSCL reconstruction
+enum class Riemann { hll, rusanov };              // approximate Riemann flux of the inviscid part
+enum class WallSlip { no_slip, free_slip };       // tangential velocity condition at plate and ceiling
 enum class WallThermal { adiabatic, inelastic };  // dT/dz = 0, or the inelastic-wall energy sink
-enum class InitProfile { hydrostatic, uniform };   // brief §9.3 elastic layer, or a uniform state
+enum class InitProfile { hydrostatic, uniform };  // brief §9.3 elastic layer, or a uniform state
 // The problem set-up of a run (src/problems/, docs/problems.md): the shaken layer of [init], or one of
 // the verification states of brief §9 (a Riemann problem, a uniform state, a linear wave).
 enum class ProblemKind { shaken_layer, riemann, uniform, sound_wave, shear_wave };
@@ -68,10 +67,10 @@ struct NumericsConfig {
   double cfl = 0.4;              // safety factor C on the acoustic limit
   double cfl_diffusive = 0.4;    // safety factor on the viscous, thermal and cooling limits
   Parabolic parabolic = Parabolic::rkl2;
-  int sts_max_stages = 40;       // RKL2 stages per half step at most; dt is shortened beyond that
-  double dt_growth = 1.2;        // dt may grow at most by this factor per step
-  double dt_min = 1e-10;         // abort when dt falls below this
-  double dt_max = 1.0;           // never step further than this
+  int sts_max_stages = 40;  // RKL2 stages per half step at most; dt is shortened beyond that
+  double dt_growth = 1.2;   // dt may grow at most by this factor per step
+  double dt_min = 1e-10;    // abort when dt falls below this
+  double dt_max = 1.0;      // never step further than this
   // Factor on the positivity limit dt <= 1/sum_d max(|u_d| + c)/dx_d (numerics/positivity). Not a
   // config key: 1 is the guarantee's bound; tests raise it to exercise the step retry.
   double positivity_cfl = 1.0;
@@ -82,9 +81,7 @@ struct NumericsConfig {
 };
 
 // RKL2 needs its own arrays only when there is a parabolic part to step.
-inline bool uses_super_time_stepping(const NumericsConfig& n) {
-  return n.parabolic == Parabolic::rkl2 && n.transport;
-}
+inline bool uses_super_time_stepping(const NumericsConfig& n) { return n.parabolic == Parabolic::rkl2 && n.transport; }
 
 struct InitConfig {
   InitProfile profile = InitProfile::hydrostatic;
@@ -111,30 +108,30 @@ struct ProblemConfig {
   FlowState left{0.1, 0.0, 0.0, 0.0, 1.0};
   FlowState right{0.0125, 0.0, 0.0, 0.0, 0.8};
   FlowState state{0.1, 0.0, 0.0, 0.0, 1.0};  // uniform: the state; waves: the state they travel on
-  double amplitude = 1e-3;  // sound_wave: dp/p; shear_wave: du/c
-  int modes = 1;            // waves: wavelengths in the box along direction
+  double amplitude = 1e-3;                   // sound_wave: dp/p; shear_wave: du/c
+  int modes = 1;                             // waves: wavelengths in the box along direction
 };
 
 struct RunControl {
-  double cycles = 10.0;    // plate cycles to run (when drive.g > 0 and Gamma > 0)
-  double t_end = 0.0;      // or a time to run to; used when > 0
-  long max_steps = 0;      // stop after this many steps; 0 = no limit
+  double cycles = 10.0;  // plate cycles to run (when drive.g > 0 and Gamma > 0)
+  double t_end = 0.0;    // or a time to run to; used when > 0
+  long max_steps = 0;    // stop after this many steps; 0 = no limit
 };
 
 struct OutputConfig {
-  std::string dir = "out/run";   // output folder; never overwritten without --overwrite
-  double snapshot_phase = 0.0;   // snapshot every this fraction of a cycle; 0 = none
-  double snapshot_from = 0.0;    // ... during cycles [snapshot_from, snapshot_to)
+  std::string dir = "out/run";  // output folder; never overwritten without --overwrite
+  double snapshot_phase = 0.0;  // snapshot every this fraction of a cycle; 0 = none
+  double snapshot_from = 0.0;   // ... during cycles [snapshot_from, snapshot_to)
   double snapshot_to = 1e30;
-  long snapshot_steps = 0;       // or every N steps; 0 = off
-  long history_steps = 100;      // history line every N steps
+  long snapshot_steps = 0;         // or every N steps; 0 = off
+  long history_steps = 100;        // history line every N steps
   double checkpoint_cycles = 1.0;  // checkpoint every this many cycles; 0 = off
-  double wall_limit_s = 0.0;     // checkpoint and stop after this wall time; 0 = none
-  double progress_s = 5.0;       // progress line every this many seconds
+  double wall_limit_s = 0.0;       // checkpoint and stop after this wall time; 0 = none
+  double progress_s = 5.0;         // progress line every this many seconds
   // BD11 §IV's statistic: the largest value held by at least this fraction of the layer's mass
   // (Ma_max, |dp/dz|_max, |dp/dx|_max; diagnostics/mass_percentile.hpp), 0 <= fraction <= 1.
   double mass_fraction = 0.01;
-  long summary_cycles = 6;       // mean and standard deviation over the last N cycles (BD11: 6)
+  long summary_cycles = 6;  // mean and standard deviation over the last N cycles (BD11: 6)
 };
 
 struct SimConfig {

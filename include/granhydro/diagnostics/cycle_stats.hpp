@@ -15,20 +15,20 @@
 namespace granhydro {
 
 struct CycleRow {
-  long cycle = 0;             // 0 for the first cycle, [cycle, cycle + 1) periods
+  long cycle = 0;  // 0 for the first cycle, [cycle, cycle + 1) periods
   long steps = 0;
-  double dt_sum = 0;          // mean dt = dt_sum / steps
-  double ma_max = 0;          // max over the cycle's steps of the 1%-mass Mach number
+  double dt_sum = 0;  // mean dt = dt_sum / steps
+  double ma_max = 0;  // max over the cycle's steps of the 1%-mass Mach number
   // Time integrals over the cycle, sum of dt x the value after the step; / dt_sum for the mean.
-  double dpdz_dt = 0;         // of the 1%-mass |dp/dz| (BD11's <|dp/dz|_max>)
-  double dpdx_dt = 0;         // of the 1%-mass |dp/dx| (BD11's <|dp/dx|_max>)
-  double ux_mass_dt = 0;      // of the mass-weighted mean |u_x| (BD11's <|u_x|>)
-  double ux_layer_dt = 0;     // of the mean |u_x| over the layer's cells
-  double plate_force_max = 0; // largest plate force of a step, in units of the layer's weight m g
-  double takeoff_phase = -1;  // ft of the first contact -> flight transition in the cycle, -1 none
-  double landing_phase = -1;  // ft of the first flight -> contact transition in the cycle, -1 none
-  double fallback_cells = 0;  // positivity-fallback cell updates during the cycle
-  double sts_stages = 0;      // RKL2 stages summed over the steps (mean = sts_stages / steps)
+  double dpdz_dt = 0;                    // of the 1%-mass |dp/dz| (BD11's <|dp/dz|_max>)
+  double dpdx_dt = 0;                    // of the 1%-mass |dp/dx| (BD11's <|dp/dx|_max>)
+  double ux_mass_dt = 0;                 // of the mass-weighted mean |u_x| (BD11's <|u_x|>)
+  double ux_layer_dt = 0;                // of the mean |u_x| over the layer's cells
+  double plate_force_max = 0;            // largest plate force of a step, in units of the layer's weight m g
+  double takeoff_phase = -1;             // ft of the first contact -> flight transition in the cycle, -1 none
+  double landing_phase = -1;             // ft of the first flight -> contact transition in the cycle, -1 none
+  double fallback_cells = 0;             // positivity-fallback cell updates during the cycle
+  double sts_stages = 0;                 // RKL2 stages summed over the steps (mean = sts_stages / steps)
   double bound_steps[kStepBounds] = {};  // steps each limit bound (StepBound order)
 
   // The time mean over the cycle of one of the integrals above.

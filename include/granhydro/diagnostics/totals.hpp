@@ -5,9 +5,9 @@
 namespace granhydro {
 
 struct Totals {
-  double mass = 0;         // sum n dV
+  double mass = 0;  // sum n dV
   double momentum[3] = {0, 0, 0};
-  double energy = 0;       // sum E dV (kinetic + thermal, no potential)
+  double energy = 0;  // sum E dV (kinetic + thermal, no potential)
   double kinetic = 0;
 };
 

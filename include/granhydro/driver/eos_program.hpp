@@ -13,9 +13,9 @@ struct EosTableOptions {
   double T = 1.0;                      // temperature of the table
   double nu_lo = 1e-3, nu_hi = 0.64;   // volume-fraction range, inclusive
   int rows = 25;
-  bool linear = false;                 // linear instead of logarithmic spacing in nu
-  std::string csv;                     // write CSV here ("-": CSV to stdout instead of the table)
-  bool overwrite = false;              // allow replacing an existing CSV file
+  bool linear = false;     // linear instead of logarithmic spacing in nu
+  std::string csv;         // write CSV here ("-": CSV to stdout instead of the table)
+  bool overwrite = false;  // allow replacing an existing CSV file
 };
 
 // Prints the table to stdout (and writes the CSV when asked). Exit codes: 0; 1 the CSV cannot be

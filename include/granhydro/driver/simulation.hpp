@@ -9,12 +9,12 @@
 
 #include "granhydro/boundary/halo.hpp"
 #include "granhydro/boundary/plate.hpp"
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/diagnostics/step_bound.hpp"
 #include "granhydro/diagnostics/step_diagnostics.hpp"
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
 #include "granhydro/driver/solver_error.hpp"
-#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"
@@ -58,8 +58,8 @@ class Simulation {
 
   double time() const { return t_; }
   long steps() const { return step_; }
-  double last_dt() const { return dt_last_; }          // the last step's dt before landing cuts
-  double last_dt_taken() const { return dt_taken_; }   // the dt the last step actually took
+  double last_dt() const { return dt_last_; }         // the last step's dt before landing cuts
+  double last_dt_taken() const { return dt_taken_; }  // the dt the last step actually took
   const Grid& grid() const { return fields_.grid; }
   const Plate& plate() const { return plate_; }
   const SimConfig& config() const { return cfg_; }
@@ -100,8 +100,8 @@ class Simulation {
   void refresh_primitives(double t);  // into counters_, weight 1
   void fill_ghosts(double t);
   // One stage; false when the positivity fallback left a cell inadmissible (the step is retaken).
-  bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally,
-                      double& plate, double& ceiling);
+  bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally, double& plate,
+                      double& ceiling);
   bool try_step(double dt, Counters& tally);
   // The RK step of everything (explicit) or of the hyperbolic part alone (split).
   bool hyperbolic_step(double dt, Counters& tally, double& plate, double& ceiling);

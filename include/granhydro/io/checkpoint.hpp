@@ -12,13 +12,13 @@ namespace granhydro {
 
 struct CheckpointState {
   GridShape grid;
-  int nvar = 5;                    // conserved variables n, n ux, n uy, n uz, E
-  std::vector<double> conserved;   // nvar*nz*ny*nx, index ((v*nz + k)*ny + j)*nx + i
+  int nvar = 5;                   // conserved variables n, n ux, n uy, n uz, E
+  std::vector<double> conserved;  // nvar*nz*ny*nx, index ((v*nz + k)*ny + j)*nx + i
   double time = 0;
   long step = 0;
-  double dt = 0;                   // the last step taken (the growth cap starts from it)
+  double dt = 0;                          // the last step taken (the growth cap starts from it)
   std::map<std::string, double> scalars;  // counters and accumulators (floor mass, cap hits, ...)
-  std::string config;              // resolved configuration (TOML text)
+  std::string config;                     // resolved configuration (TOML text)
   std::string version;
 };
 

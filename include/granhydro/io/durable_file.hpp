@@ -14,8 +14,7 @@ namespace granhydro::fileutil {
 void rename_into_place(const std::string& tmp, const std::string& path, const std::string& context);
 // Create (truncate) file and write size bytes to it, checking every write(2) and close(2), and
 // fsync(2) before closing if sync; IoError naming the file and errno's text on failure.
-void write_file(const std::string& file, const char* data, std::size_t size, bool sync,
-                const std::string& context);
+void write_file(const std::string& file, const char* data, std::size_t size, bool sync, const std::string& context);
 // fsync(2) the directory holding path, so that a rename into it survives a power cut.
 void fsync_parent_directory(const std::string& path, const std::string& context);
 // Best-effort unlink(2) of a temporary file on an error path; never throws.
@@ -24,8 +23,7 @@ void remove_quietly(const std::string& file) noexcept;
 // The whole protocol for one file: write path + ".tmp", fsync it when `sync`, rename it over path,
 // and fsync the folder when `sync`. A reader (or a restart after a kill at any moment) sees the
 // old file or the new one, never half of one. The temporary is removed on failure.
-void replace_file(const std::string& path, const char* data, std::size_t size, bool sync,
-                  const std::string& context);
+void replace_file(const std::string& path, const char* data, std::size_t size, bool sync, const std::string& context);
 inline void replace_file(const std::string& path, const std::string& text, bool sync, const std::string& context) {
   replace_file(path, text.data(), text.size(), sync, context);
 }

@@ -7,8 +7,8 @@
 namespace granhydro {
 
 struct GridShape {
-  int nx = 1, ny = 1, nz = 1;          // interior cells
-  double dx = 1, dy = 1, dz = 1;       // spacing; cell (i,j,k) has centre ((i+1/2)dx, (j+1/2)dy, (k+1/2)dz)
+  int nx = 1, ny = 1, nz = 1;     // interior cells
+  double dx = 1, dy = 1, dz = 1;  // spacing; cell (i,j,k) has centre ((i+1/2)dx, (j+1/2)dy, (k+1/2)dz)
 };
 
 // One HDF5 link name: no path separators, so that "/fields/<name>" is exactly one dataset.
@@ -19,8 +19,7 @@ inline bool valid_field_name(const std::string& name) {
 inline void validate_grid(const GridShape& grid, const std::string& context) {
   if (grid.nx < 1 || grid.ny < 1 || grid.nz < 1) {
     throw IoError(context + ": grid must have at least one cell in each direction (nx, ny, nz = " +
-                  std::to_string(grid.nx) + ", " + std::to_string(grid.ny) + ", " + std::to_string(grid.nz) +
-                  ")");
+                  std::to_string(grid.nx) + ", " + std::to_string(grid.ny) + ", " + std::to_string(grid.nz) + ")");
   }
 }
 

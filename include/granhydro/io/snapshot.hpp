@@ -16,9 +16,9 @@ struct HostField {
 };
 
 struct SnapshotMeta {
-  double time = 0;      // simulation time (sqrt(sigma/g))
-  double cycle = 0;     // f t: plate cycles since t = 0 (ft = 0 is the plate's lowest point)
-  double phase = 0;     // ft mod 1
+  double time = 0;   // simulation time (sqrt(sigma/g))
+  double cycle = 0;  // f t: plate cycles since t = 0 (ft = 0 is the plate's lowest point)
+  double phase = 0;  // ft mod 1
   long step = 0;
   double plate_z = 0;   // plate height in the lab frame, A (1 - cos 2 pi f t)
   double plate_v = 0;   // plate velocity in the lab frame

@@ -17,7 +17,6 @@ struct SeriesEntry {
 
 // (Re)write the XDMF 3 sidecar for a whole series: a temporal collection of 3D CoRectMesh grids
 // (ORIGIN_DXDYDZ geometry, cell-centred attributes pointing at the HDF5 datasets). Throws IoError.
-void write_xdmf_series(const std::string& xmf_path, const GridShape& grid,
-                       const std::vector<SeriesEntry>& entries);
+void write_xdmf_series(const std::string& xmf_path, const GridShape& grid, const std::vector<SeriesEntry>& entries);
 
 }  // namespace granhydro

@@ -15,8 +15,20 @@ enum Cons : int { IDN = 0, IMX = 1, IMY = 2, IMZ = 3, IEN = 4, kNCons = 5 };
 // Primitive and derived variables, computed by the primitives kernel for every cell and ghost.
 // PGAM is the collisional loss rate gamma (per volume), kept so the update and dt kernels need
 // no second evaluation of g0 (a pow) per cell.
-enum Prim : int { PN = 0, PVX = 1, PVY = 2, PVZ = 3, PT = 4, PP = 5, PC = 6, PMU = 7, PLAM = 8, PKAP = 9,
-                  PGAM = 10, kNPrim = 11 };
+enum Prim : int {
+  PN = 0,
+  PVX = 1,
+  PVY = 2,
+  PVZ = 3,
+  PT = 4,
+  PP = 5,
+  PC = 6,
+  PMU = 7,
+  PLAM = 8,
+  PKAP = 9,
+  PGAM = 10,
+  kNPrim = 11
+};
 
 struct Fields {
   Grid grid;

@@ -30,8 +30,12 @@ struct Grid {
 
   static Grid make(int nx, int ny, int nz, double Lx, double Ly, double Lz) {
     Grid g;
-    g.nx = nx; g.ny = ny; g.nz = nz;
-    g.dx = Lx / nx; g.dy = Ly / ny; g.dz = Lz / nz;
+    g.nx = nx;
+    g.ny = ny;
+    g.nz = nz;
+    g.dx = Lx / nx;
+    g.dy = Ly / ny;
+    g.dz = Lz / nz;
     g.gx = nx > 1 ? kGhost : 0;
     g.gy = ny > 1 ? kGhost : 0;
     g.gz = nz > 1 ? kGhost : 0;
@@ -45,9 +49,7 @@ struct Grid {
   KOKKOS_INLINE_FUNCTION long cells() const { return long(nx) * ny * nz; }
   KOKKOS_INLINE_FUNCTION double cell_volume() const { return dx * dy * dz; }
 
-  KOKKOS_INLINE_FUNCTION bool active(int dir) const {
-    return dir == 0 ? nx > 1 : (dir == 1 ? ny > 1 : nz > 1);
-  }
+  KOKKOS_INLINE_FUNCTION bool active(int dir) const { return dir == 0 ? nx > 1 : (dir == 1 ? ny > 1 : nz > 1); }
   KOKKOS_INLINE_FUNCTION double spacing(int dir) const { return dir == 0 ? dx : (dir == 1 ? dy : dz); }
   KOKKOS_INLINE_FUNCTION int active_dims() const { return int(nx > 1) + int(ny > 1) + int(nz > 1); }
 

@@ -38,8 +38,7 @@ constexpr bool is_host_execution_space() {
 constexpr bool kHostLoops = is_host_execution_space<ExecSpace>();
 // Whether the fields' memory is readable from the host (no mirror copy needed for output); with
 // unified memory this is true while kHostLoops is false.
-constexpr bool kHostMemory =
-    Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible;
+constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible;
 
 template <class F>
 struct RowLoop {

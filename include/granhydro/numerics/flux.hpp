@@ -4,8 +4,8 @@
 // flux -kappa grad T, second-order centred at faces) is added onto the same arrays, so a single
 // divergence updates the cells and the walls are flux boundaries. W's ghosts must be filled.
 #include "granhydro/config/run_config.hpp"
-#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 
@@ -14,8 +14,8 @@ struct FluxParams {
   Limiter limiter = Limiter::mc;
   Riemann riemann = Riemann::hll;
   WallConfig walls;
-  bool z_walls = true;   // plate and ceiling present (false: periodic in z)
-  double g_eff = 0.0;    // effective gravity at the stage time (hydrostatic reconstruction in z)
+  bool z_walls = true;  // plate and ceiling present (false: periodic in z)
+  double g_eff = 0.0;   // effective gravity at the stage time (hydrostatic reconstruction in z)
   // true: the viscous flux is added onto the inviscid one (one unsplit stage); false: it is the
   // whole flux (a parabolic sub-step of the split scheme), with no mass flux.
   bool add_to_inviscid = true;

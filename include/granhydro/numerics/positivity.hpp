@@ -16,8 +16,8 @@
 // the whole step with half the dt.
 #include "granhydro/boundary/halo.hpp"
 #include "granhydro/config/run_config.hpp"
-#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 
@@ -48,7 +48,6 @@ struct FallbackReport {
 
 // Run the fallback rounds after update_stage flagged `flagged` cells (Fields::flag = 1). W must be
 // the primitives (ghosts filled) of the stage's input, F its high-order fluxes.
-FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, const FallbackParams& p,
-                                   double flagged);
+FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, const FallbackParams& p, double flagged);
 
 }  // namespace granhydro

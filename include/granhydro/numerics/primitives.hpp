@@ -2,8 +2,8 @@
 // Conserved -> primitive state, with the positivity floors (counted, and the mass and energy they
 // add reported) and the checks that stop a run on NaN or negative density.
 #include "granhydro/config/run_config.hpp"
-#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 

@@ -14,8 +14,8 @@ KOKKOS_FORCEINLINE_FUNCTION double limited_slope(double dm, double dp, Limiter l
   const double am = dabs(dm), ap = dabs(dp);
   const double same = dm * dp > 0.0 ? 1.0 : 0.0;  // 0 at an extremum
   const double s = dm > 0.0 ? same : -same;
-  const double mag = lim == Limiter::minmod ? dmin(am, ap)
-                                            : dmin(dmin(2.0 * am, 2.0 * ap), 0.5 * (am + ap));  // monotonized central
+  const double mag =
+      lim == Limiter::minmod ? dmin(am, ap) : dmin(dmin(2.0 * am, 2.0 * ap), 0.5 * (am + ap));  // monotonized central
   return s * mag;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The explicit stability limits of physics-brief §2, reduced over all cells in one parallel_reduce.
 #include "granhydro/config/run_config.hpp"
-#include "granhydro/physics/granular.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 

@@ -9,8 +9,8 @@ namespace granhydro {
 
 struct StageParams {
   double dt = 0;
-  double a = 0, b = 1;        // RK weights: Euler and RK2 stage 1 (0, 1); RK2 stage 2 (1/2, 1/2)
-  double g_eff = 0;           // effective gravity at the stage time
+  double a = 0, b = 1;           // RK weights: Euler and RK2 stage 1 (0, 1); RK2 stage 2 (1/2, 1/2)
+  double g_eff = 0;              // effective gravity at the stage time
   bool collisional_loss = true;  // gamma itself comes from W (PGAM), set by the primitives kernel
 };
 

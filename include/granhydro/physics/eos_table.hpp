@@ -13,8 +13,7 @@ struct EosRow {
 };
 
 // `count` rows from nu_lo to nu_hi (inclusive), log-spaced when `log_spacing`, at temperature T.
-std::vector<EosRow> eos_table(const Granular& g, double T, double nu_lo, double nu_hi, int count,
-                              bool log_spacing);
+std::vector<EosRow> eos_table(const Granular& g, double T, double nu_lo, double nu_hi, int count, bool log_spacing);
 
 void write_eos_csv(std::ostream& out, const std::vector<EosRow>& rows);
 void print_eos_table(std::ostream& out, const std::vector<EosRow>& rows);

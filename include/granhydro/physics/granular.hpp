@@ -32,12 +32,8 @@ struct Granular : GranularParams {
       : GranularParams{e_, nu_max_, nu_cap_, sigma_, ell_max_} {}
 
   // nu = (pi/6) n sigma^3 and its inverse.
-  KOKKOS_INLINE_FUNCTION double volume_fraction(double n) const {
-    return (kPi / 6.0) * n * sigma * sigma * sigma;
-  }
-  KOKKOS_INLINE_FUNCTION double number_density(double nu) const {
-    return 6.0 * nu / (kPi * sigma * sigma * sigma);
-  }
+  KOKKOS_INLINE_FUNCTION double volume_fraction(double n) const { return (kPi / 6.0) * n * sigma * sigma * sigma; }
+  KOKKOS_INLINE_FUNCTION double number_density(double nu) const { return 6.0 * nu / (kPi * sigma * sigma * sigma); }
   KOKKOS_INLINE_FUNCTION double capped(double nu) const { return dmin(dmax(nu, 0.0), nu_cap); }
 
   // Exponent a = (4/3) nu_max of the contact value.
@@ -157,9 +153,7 @@ struct Granular : GranularParams {
   }
 
   // Pressure p = n T chi.
-  KOKKOS_INLINE_FUNCTION double pressure(double n, double T) const {
-    return n * T * chi(volume_fraction(n));
-  }
+  KOKKOS_INLINE_FUNCTION double pressure(double n, double T) const { return n * T * chi(volume_fraction(n)); }
   // Adiabatic sound speed: c^2 = T chi [1 + (2/3) chi + (nu/chi) dchi/dnu] (brief §8; BD11 typo fixed).
   KOKKOS_INLINE_FUNCTION double sound_speed(double n, double T) const {
     const double nu = volume_fraction(n);
@@ -191,8 +185,8 @@ struct Granular : GranularParams {
     const double n_over_G = 6.0 / (kPi * s3 * g);
     const double sqT = kmath::sqrt(dmax(T, 0.0));
     const double sqpi = kmath::sqrt(kPi);
-    const double cmu = 0.8 * (1.0 + 12.0 / kPi);            // 3.85578
-    const double ckap = 1.2 * (1.0 + 32.0 / (9.0 * kPi));   // 2.55812
+    const double cmu = 0.8 * (1.0 + 12.0 / kPi);           // 3.85578
+    const double ckap = 1.2 * (1.0 + 32.0 / (9.0 * kPi));  // 2.55812
     const double lim = knudsen_factor(nu, g);
     Transport t;
     t.mu = lim * (sqpi / 6.0) * sigma * sqT * (5.0 / 16.0 * n_over_G + n * (1.0 + cmu * Gv));

@@ -17,8 +17,8 @@ struct HydrostaticLayer {
   // The layer holding `nu_column` = int nu dz (= pi H / 6 for depth H) at temperature T.
   static HydrostaticLayer with_mass(const Granular& g, double T, double gravity, double nu_column);
 
-  double integral_g0(double nu) const;  // I(nu)
-  double height(double nu) const;       // z(nu), 0 at nu = nu_b
+  double integral_g0(double nu) const;     // I(nu)
+  double height(double nu) const;          // z(nu), 0 at nu = nu_b
   double volume_fraction(double z) const;  // nu(z), z >= 0, by bisection on height()
 };
 

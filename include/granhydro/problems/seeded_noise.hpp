@@ -18,9 +18,7 @@ inline double uniform01(std::uint64_t seed, std::uint64_t index) {
 }
 
 // The global index of interior cell (i, j, k), i fastest: the hash's counter.
-inline std::uint64_t cell_id(const Grid& g, int i, int j, int k) {
-  return (std::uint64_t(k) * g.ny + j) * g.nx + i;
-}
+inline std::uint64_t cell_id(const Grid& g, int i, int j, int k) { return (std::uint64_t(k) * g.ny + j) * g.nx + i; }
 
 // n0 with the relative perturbation of cell `id`: n0 (1 + a (2 U - 1)), U uniform in [0, 1).
 inline double perturbed(double n0, double amplitude, std::uint64_t seed, std::uint64_t id) {
