@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "exact_riemann.hpp"
+#include "../verification/exact_riemann.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/io/snapshot.hpp"
 #include "granhydro/physics/granular.hpp"

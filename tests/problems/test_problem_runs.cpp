@@ -10,6 +10,11 @@
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/simulation.hpp"
 
+// The repository's configs/ folder (set by tests/problems/tests.cmake).
+#ifndef GRANHYDRO_CONFIGS
+#define GRANHYDRO_CONFIGS "configs"
+#endif
+
 using namespace granhydro;
 
 namespace {

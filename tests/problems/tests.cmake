@@ -12,7 +12,6 @@ target_compile_definitions(problem_run_tests PRIVATE GRANHYDRO_CONFIGS="${PROJEC
 # Reads a run's config.toml, snapshots.txt and last snapshot (tests/verification/exact_riemann.hpp).
 add_executable(check_riemann_run ${CMAKE_CURRENT_LIST_DIR}/check_riemann_run.cpp)
 target_link_libraries(check_riemann_run PRIVATE granhydro_kernels Kokkos::kokkos granhydro_warnings)
-target_include_directories(check_riemann_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/verification)
 
 set(_riemann_cli ${CMAKE_CURRENT_LIST_DIR}/cli_riemann.sh)
 # The same tolerance as tests/verification/test_shocks.cpp: L1(rho) < 0.0045 at 200 cells per unit length, HLL.
