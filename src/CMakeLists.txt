@@ -1,7 +1,8 @@
 # The house has two kinds of library (docs/architecture.md):
 # - host code, compiled by the host compiler alone and never seeing Kokkos: granhydro_config
 #   (config/: the run configuration, the key table, TOML), granhydro_io (io/: files) and
-#   granhydro_app (app/: the commands, exit codes, signals, output folders);
+#   granhydro_analysis (analysis/: measures of the pattern from host arrays) and granhydro_app
+#   (app/: the commands, exit codes, signals, output folders, the sweep);
 # - device code, granhydro_kernels: physics, mesh, numerics, boundary, diagnostics, problems and
 #   the driver, built against Kokkos (by nvcc in a CUDA build: Kokkos's launcher hands only the
 #   targets that use Kokkos to nvcc_wrapper when CMAKE_CXX_COMPILER is the host compiler).
@@ -9,6 +10,7 @@
 # does not compile: the seam is kept by the build, not by convention.
 add_subdirectory(config)
 add_subdirectory(io)
+add_subdirectory(analysis)
 
 set(GRANHYDRO_KERNEL_SOURCES
   physics/eos_table.cpp

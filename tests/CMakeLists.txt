@@ -41,6 +41,7 @@ granhydro_add_tests(unit_tests unit 120
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/io/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/analysis/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tests.cmake)
 # The problem set-ups (src/problems/) and the Riemann configs run from the command line.
 include(${CMAKE_CURRENT_SOURCE_DIR}/problems/tests.cmake)
@@ -104,6 +105,9 @@ add_test(NAME cli.eos_table_stdout_no_clobber_readable_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_eos_table.sh $<TARGET_FILE:granhydro>)
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_exit_codes.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.sweep_resumes_after_kill_without_redoing_frequencies
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_sweep_resume.sh $<TARGET_FILE:granhydro>)
+set_tests_properties(cli.sweep_resumes_after_kill_without_redoing_frequencies PROPERTIES LABELS regression TIMEOUT 300)
 set_tests_properties(cli.bad_configs_exit_2_and_write_nothing cli.sigkill_during_checkpoints_then_restart
                      cli.signals_and_wall_limit_checkpoint_and_restart cli.huge_grid_refused_before_writing
                      cli.restart_into_another_runs_folder_needs_overwrite cli.restart_refuses_physics_overrides

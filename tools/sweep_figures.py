@@ -38,6 +38,9 @@ import pattern  # noqa: E402
 
 COLUMNS = ("f_star", "ma_max_mean", "ma_max_sd", "dpdz_max_mean", "dpdz_max_sd", "dpdx_max_mean", "dpdx_max_sd",
            "ux_mean", "ux_sd", "stripes", "lambda_star", "subharmonic_corr")
+# Drawn when the table has them (granhydro sweep's sweep.csv does): Ma_max over the steps in
+# contact with the plate only (docs/output.md, ma_max_contact).
+OPTIONAL = ("ma_contact_mean", "ma_contact_sd")
 # C(t, t + 1/f) is -1 for a subharmonic pattern (pattern.subharmonic_correlations); above this
 # the row's pattern is not called subharmonic and its symbols are open.
 SUBHARMONIC = -0.5
@@ -69,7 +72,8 @@ def read_table(path):
         except (TypeError, ValueError):
             return math.nan
 
-    table = {c: np.array([number(r[c]) for r in rows]) for c in COLUMNS}
+    present = COLUMNS + tuple(c for c in OPTIONAL if c in rows[0])
+    table = {c: np.array([number(r[c]) for r in rows]) for c in present}
     order = np.argsort(table["f_star"])
     return {c: v[order] for c, v in table.items()}
 
@@ -119,7 +123,11 @@ def figures(t):
     out = []
 
     fig, ax = _axes(LABELS["f_star"], LABELS["ma_max"], "maximum Mach number against frequency (BD11 Fig. 5)")
-    _points(ax, t["f_star"], t["ma_max_mean"], None, t["ma_max_sd"], sub)
+    _points(ax, t["f_star"], t["ma_max_mean"], None, t["ma_max_sd"], sub, label="over every step (BD11)")
+    if "ma_contact_mean" in t:
+        ax.errorbar(t["f_star"], t["ma_contact_mean"], yerr=t.get("ma_contact_sd"), fmt="s", color="tab:blue",
+                    markerfacecolor="none", capsize=3, markersize=5, linewidth=1, label="in contact with the plate")
+        ax.legend(fontsize=8)
     out.append(("fig5_ma_max_vs_fstar.png", fig))
 
     fig, (a, b) = plt.subplots(2, 1, figsize=(6, 8))

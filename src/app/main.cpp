@@ -1,5 +1,6 @@
 // granhydro command-line front end. Subcommands:
 //   run CONFIG.toml [--set section.key=value ...] [--overwrite] | run --restart CHECKPOINT.h5
+//   sweep CONFIG.toml [--set ...] [--overwrite]   BD11's frequency sweep ([sweep]), resumable
 //   check CONFIG.toml [--set ...]   validate and print the resolved configuration
 //   eos-table [CONFIG.toml] [--set granular.e=0.9 ...]   the EOS and transport coefficients over nu
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <new>
 
 #include "granhydro/app/run_program.hpp"
+#include "granhydro/app/sweep_program.hpp"
 #include "granhydro/driver/eos_program.hpp"
 #include "granhydro/driver/kokkos_session.hpp"
 #include "granhydro/version_info.hpp"
@@ -37,6 +39,14 @@ int main(int argc, char** argv) {
                       "continue from this checkpoint with its config; only run.* and output.* may be --set");
   cmd_run->add_flag("--overwrite", run.overwrite, "replace the run in an existing, non-empty output folder");
   cmd_run->add_flag("--quiet", run.quiet, "no progress lines");
+
+  granhydro::SweepOptions sweep;
+  auto* cmd_sweep = app.add_subcommand(
+      "sweep", "Run BD11's frequency sweep of a config's [sweep] section into one table; again to resume");
+  cmd_sweep->add_option("config", sweep.config_path, "TOML configuration file with a [sweep] section")->required();
+  cmd_sweep->add_option("--set", sweep.overrides, "override a key: section.key=value (repeatable)");
+  cmd_sweep->add_flag("--overwrite", sweep.overwrite, "replace another sweep (or other files) in the output folder");
+  cmd_sweep->add_flag("--quiet", sweep.quiet, "no progress lines");
 
   std::string check_path;
   std::vector<std::string> check_overrides;
@@ -83,6 +93,10 @@ int main(int argc, char** argv) {
     if (*cmd_run) {
       granhydro::KokkosSession kokkos(argc, argv);
       return granhydro::run_program(run);
+    }
+    if (*cmd_sweep) {
+      granhydro::KokkosSession kokkos(argc, argv);
+      return granhydro::sweep_program(sweep);
     }
   } catch (const std::bad_alloc& e) {
     return error(std::string("out of memory: ") + e.what());

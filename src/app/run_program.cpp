@@ -3,7 +3,6 @@
 // --overwrite), what a restart may change, SIGINT/SIGTERM, and the exit codes.
 #include "granhydro/app/run_program.hpp"
 
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,14 +14,12 @@
 #include "granhydro/driver/campaign.hpp"
 #include "granhydro/driver/solver_error.hpp"
 #include "granhydro/io/checkpoint.hpp"
+#include "stop_signals.hpp"
 
 namespace fs = std::filesystem;
 
 namespace granhydro {
 namespace {
-
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int s) { g_signal = s; }
 
 // Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
 bool owned_file(const std::string& name) {
@@ -107,20 +104,13 @@ int run_program(const RunOptions& opt) {
     if (!out) return report_error(1, "cannot write to output folder " + dir + " (" + dir + "/config.toml)");
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  g_signal = 0;
+  const StopSignals signals;
   int code = 0;
   std::string last_ckpt = fs::exists(dir + "/checkpoint.h5", ec) ? dir + "/checkpoint.h5" : "";
   try {
     CampaignOptions co;
     co.quiet = opt.quiet;
-    co.stop_request = &g_signal;
+    co.stop_request = signals.request();
     co.last_checkpoint = &last_ckpt;
     const CampaignResult r = run_campaign(cfg, restart.get(), co);
     code = r.end == CampaignEnd::finished ? 0 : r.end == CampaignEnd::wall_limit ? kExitStoppedEarly : 128 + r.signal;
@@ -134,8 +124,6 @@ int run_program(const RunOptions& opt) {
     if (dynamic_cast<const std::bad_alloc*>(&e)) what = "out of memory: " + what;
     code = report_error(1, what + (last_ckpt.empty() ? "" : "\n  last good checkpoint: " + last_ckpt));
   }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   return code;
 }
 

@@ -28,6 +28,7 @@ add_library(granhydro_config STATIC
   toml_writer.cpp
   reference_markdown.cpp
   config_file.cpp
+  sweep_plan.cpp
   problem_checks.cpp
 )
 target_include_directories(granhydro_config PUBLIC ${PROJECT_SOURCE_DIR}/include)

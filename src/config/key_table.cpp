@@ -88,6 +88,10 @@ const std::vector<SectionDef>& sections() {
        "wavelength."},
       {"run", "When the run stops."},
       {"output", "Snapshots, history, checkpoints and progress reports."},
+      {"sweep",
+       "The frequency sweep of `granhydro sweep` (BD11 Sec. IV; docs/sweep.md): one run per f* at the config's "
+       "Gamma, in output.dir/fstar_<f*>/; `granhydro run` ignores this section. The sweep sets run.cycles, "
+       "output.summary_cycles and the phase snapshots of each run itself."},
   };
   return s;
 }
@@ -134,6 +138,10 @@ const std::vector<KeyDef>& key_table() {
        "adiabatic: dT/dz = 0 at the walls; inelastic: the inelastic-wall energy sink", GH_FIELD(walls.thermal)},
       {"walls", "e_wall", ge(0), le(1), "-", "wall restitution coefficient of the inelastic sink",
        GH_FIELD(walls.e_wall)},
+      {"walls", "viscous_pull", any(), any(), "-",
+       "false: the wall only pushes (the total normal momentum flux through it is >= 0); true: the viscous "
+       "normal stress may pull on a departing layer (a sensitivity test, not physics)",
+       GH_FIELD(walls.viscous_pull)},
       // [floors]
       {"floors", "nu_floor", gt(0), lt(0.1), "-",
        "positivity floor on the volume fraction (hits are counted, the added mass reported)",
@@ -264,6 +272,21 @@ const std::vector<KeyDef>& key_table() {
       {"output", "summary_cycles", ge(0), le(100000), "cycles",
        "cycles_summary.csv: mean and standard deviation over the last N completed cycles (BD11: 6); 0 = none",
        GH_FIELD(output.summary_cycles)},
+      // [sweep]
+      {"sweep", "fstar_min", gt(0), any(), "-", "the first f* of the sweep", GH_FIELD(sweep.fstar_min)},
+      {"sweep", "fstar_max", gt(0), any(), "-",
+       "the last f*: the sweep runs fstar_min + i fstar_step for i = 0, 1, ... while <= fstar_max (at least "
+       "fstar_min)",
+       GH_FIELD(sweep.fstar_max)},
+      {"sweep", "fstar_step", gt(0), any(), "-", "the spacing of the f* of the sweep", GH_FIELD(sweep.fstar_step)},
+      {"sweep", "spinup_cycles", ge(0), any(), "cycles",
+       "cycles run from the flat layer before the measurement (BD11: 250)", GH_FIELD(sweep.spinup_cycles)},
+      {"sweep", "measured_cycles", ge(1), le(100000), "cycles",
+       "cycles measured after the spin-up: the table's mean and standard deviation (BD11: 6)",
+       GH_FIELD(sweep.measured_cycles)},
+      {"sweep", "pattern_phase", ge(0), lt(1), "-",
+       "ft mod 1 of the snapshot of each measured cycle from which the pattern is measured",
+       GH_FIELD(sweep.pattern_phase)},
   };
   return t;
 }

@@ -101,4 +101,28 @@ std::vector<double> read_snapshot_field(const std::string& path, const std::stri
   return h5::read_dataset(group.get(), name, context);
 }
 
+SnapshotMeta read_snapshot_meta(const std::string& path, GridShape* grid) {
+  const std::string context = snapshot_context(path);
+  const h5::ErrorSilencer silence;
+  h5::Handle f = h5::open_file_readonly(path, context);
+  const hid_t root = f.get();
+  SnapshotMeta m;
+  m.time = h5::read_attr_double(root, "time", context);
+  m.cycle = h5::read_attr_double(root, "cycle", context);
+  m.phase = h5::read_attr_double(root, "phase", context);
+  m.step = long(h5::read_attr_int64(root, "step", context));
+  m.plate_z = h5::read_attr_double(root, "plate_z", context);
+  m.plate_v = h5::read_attr_double(root, "plate_v", context);
+  m.g_eff = h5::read_attr_double(root, "g_eff", context);
+  if (grid) {
+    grid->nx = int(h5::read_attr_int64(root, "nx", context));
+    grid->ny = int(h5::read_attr_int64(root, "ny", context));
+    grid->nz = int(h5::read_attr_int64(root, "nz", context));
+    grid->dx = h5::read_attr_double(root, "dx", context);
+    grid->dy = h5::read_attr_double(root, "dy", context);
+    grid->dz = h5::read_attr_double(root, "dz", context);
+  }
+  return m;
+}
+
 }  // namespace granhydro

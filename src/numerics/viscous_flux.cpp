@@ -23,7 +23,8 @@ struct ViscousFlux {
   InelasticWall sink;  // the inelastic wall's energy sink (off: adiabatic)
   WallFaces walls;     // the plate's and the ceiling's face (boundary/wall_faces.hpp)
   Granular g;
-  bool add;  // onto the inviscid flux (unsplit), or the whole flux (parabolic sub-step)
+  bool add;   // onto the inviscid flux (unsplit), or the whole flux (parabolic sub-step)
+  bool pull;  // walls.viscous_pull: skip the wall's only-pushes rule (sensitivity tests only)
 
   KOKKOS_INLINE_FUNCTION double grad(int v, int k, int j, int i, int t) const {
     // d W(v)/dx_t at the face
@@ -65,7 +66,7 @@ struct ViscousFlux {
       // flux (the inviscid wall pressure plus the viscous normal stress -(lambda + 4mu/3) du_z/dz)
       // is clipped at >= 0, and no stress-work flux goes through it (the mirrored ghosts make it
       // zero already; written out so the clip cannot change it).
-      F(IMZ, k, j, i) = wall_viscous_normal_flux(inviscid_wall, F(IMZ, k, j, i));
+      if (!pull) F(IMZ, k, j, i) = wall_viscous_normal_flux(inviscid_wall, F(IMZ, k, j, i));
       energy = 0.0;
       if (sink.on) {
         const int kin = k == walls.plate ? k : k - 1;
@@ -89,7 +90,8 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
       InelasticWall::of(p.walls, walls),
       walls ? WallFaces::of(gr, true) : WallFaces{},
       p.granular,
-      p.add_to_inviscid};
+      p.add_to_inviscid,
+      p.walls.viscous_pull};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
   for_each_cell(names[D], k.faces, k);
 }

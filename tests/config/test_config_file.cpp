@@ -51,6 +51,7 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME(walls.slip);
   GH_SAME(walls.thermal);
   GH_SAME_DOUBLE(walls.e_wall);
+  GH_SAME(walls.viscous_pull);
   GH_SAME_DOUBLE(floors.nu_floor);
   GH_SAME_DOUBLE(floors.T_floor);
   GH_SAME(numerics.integrator);
@@ -104,11 +105,17 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME_DOUBLE(output.progress_s);
   GH_SAME_DOUBLE(output.mass_fraction);
   GH_SAME(output.summary_cycles);
+  GH_SAME_DOUBLE(sweep.fstar_min);
+  GH_SAME_DOUBLE(sweep.fstar_max);
+  GH_SAME_DOUBLE(sweep.fstar_step);
+  GH_SAME_DOUBLE(sweep.spinup_cycles);
+  GH_SAME(sweep.measured_cycles);
+  GH_SAME_DOUBLE(sweep.pattern_phase);
 #undef GH_SAME
 #undef GH_SAME_DOUBLE
   return d;
 }
-constexpr std::size_t kMembers = 72;
+constexpr std::size_t kMembers = 79;
 
 // A valid config in which every member differs from the default, with values that are hard to
 // print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
@@ -134,6 +141,7 @@ SimConfig every_member_changed() {
   c.walls.slip = WallSlip::no_slip;
   c.walls.thermal = WallThermal::inelastic;
   c.walls.e_wall = 0.95;
+  c.walls.viscous_pull = true;
   c.floors.nu_floor = 1e-9;
   c.floors.T_floor = 5e-324;  // the smallest subnormal
   c.numerics.integrator = Integrator::euler;
@@ -177,6 +185,12 @@ SimConfig every_member_changed() {
   c.output.progress_s = 0.25;
   c.output.mass_fraction = 0.1 + 0.2;
   c.output.summary_cycles = 7;
+  c.sweep.fstar_min = 0.1 + 0.2;
+  c.sweep.fstar_max = 0.45;
+  c.sweep.fstar_step = 1.0 / 3.0;
+  c.sweep.spinup_cycles = 12.5;
+  c.sweep.measured_cycles = 3;
+  c.sweep.pattern_phase = 0.5;
   return c;
 }
 
@@ -228,7 +242,7 @@ TEST(ConfigRoundTrip, ToTomlWritesEveryKeyAsToml) {
     headers += !line.empty() && line[0] == '[';
   }
   EXPECT_EQ(assignments, kMembers);
-  EXPECT_EQ(headers, 10u);
+  EXPECT_EQ(headers, 11u);
 }
 
 TEST(ConfigRoundTrip, StringEscapesAreWrittenAsToml) {
@@ -361,7 +375,7 @@ TEST(ConfigOverrides, BadOverridesNameTheOverride) {
        "periodic_z)"},
       {"gird.nx=3",
        "--set gird.nx=3: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, "
-       "walls, floors, numerics, init, problem, run, output)"},
+       "walls, floors, numerics, init, problem, run, output, sweep)"},
       {"grid.nx=abc", "--set grid.nx=abc: grid.nx = abc: must be an integer in [1, 100000] (got a bare word)"},
       {"grid.nx=3.5", "--set grid.nx=3.5: grid.nx = 3.5: must be an integer in [1, 100000] (got a float)"},
       {"grid.nx=0", "--set grid.nx=0: grid.nx = 0 is out of range: must be an integer in [1, 100000]"},

@@ -56,11 +56,11 @@ TEST(ConfigMessages, UnknownKeysAndSectionsListWhatExists) {
             "periodic_z)");
   EXPECT_EQ(parse_error("[gird]\nnx = 3\n"),
             "x.toml:1:2: unknown section [gird] (did you mean [grid]? sections: grid, granular, drive, walls, "
-            "floors, numerics, init, problem, run, output)");
+            "floors, numerics, init, problem, run, output, sweep)");
   EXPECT_EQ(parse_error("[plotting]\n"),
             "x.toml:1:2: unknown section [plotting] (sections: grid, granular, drive, walls, floors, "
             "numerics, init, "
-            "problem, run, output)");
+            "problem, run, output, sweep)");
 }
 
 TEST(ConfigMessages, WrongTypes) {

@@ -8,6 +8,7 @@ add_executable(config_tests
   config/test_toml_syntax.cpp
   config/test_bad_configs.cpp
   config/test_good_configs.cpp
+  config/test_sweep_plan.cpp
 )
 target_link_libraries(config_tests PRIVATE granhydro_config GTest::gtest_main granhydro_warnings)
 target_compile_definitions(config_tests PRIVATE

@@ -104,6 +104,7 @@ TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
   Simulation sim(cfg);
   sim.set_per_step_diagnostics(true);
   const double period = sim.plate().period(), t_end = cfg.run.cycles * period;
+  const double weight = sim.totals().mass * cfg.drive.g;
   std::vector<StepRecord> steps;
   while (sim.time() < t_end) {
     sim.step_towards(t_end);
@@ -121,6 +122,7 @@ TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
       ++mine.steps;
       mine.dt_sum += s.dt;
       mine.ma_max = std::fmax(mine.ma_max, s.d.ma_1pct);
+      if (s.d.plate_force / weight > kContactForce) mine.ma_max_contact = std::fmax(mine.ma_max_contact, s.d.ma_1pct);
       mine.dpdz_dt += s.dt * s.d.dpdz_1pct;
       mine.dpdx_dt += s.dt * s.d.dpdx_1pct;
       mine.ux_mass_dt += s.dt * s.d.ux_mass;
@@ -133,6 +135,7 @@ TEST(StepDiagnostics, CycleRowsAreTheMaximaAndTimeMeansOfEveryStep) {
       double mine;
       double rel;  // the digits cycles.csv writes
     } expect[] = {{"ma_max_1pct", mine.ma_max, 1e-5},
+                  {"ma_max_contact", mine.ma_max_contact, 1e-5},
                   {"dpdz_1pct_mean", mine.time_mean(mine.dpdz_dt), 1e-8},
                   {"dpdx_1pct_mean", mine.time_mean(mine.dpdx_dt), 1e-8},
                   {"ux_mass_mean", mine.time_mean(mine.ux_mass_dt), 1e-8},

@@ -7,7 +7,8 @@
 //   the mirror of the inside one (u_z reversed) and the Riemann flux between them leaves only the
 //   wall pressure, which includes the impact of incoming material;
 // - the wall only pushes: the total normal momentum flux (inviscid plus viscous) is >= 0, or a
-//   layer lifting off the plate would be pulled back by its own viscous stress (docs/numerics.md);
+//   layer lifting off the plate would be pulled back by its own viscous stress (docs/numerics.md;
+//   walls.viscous_pull = true switches this rule off, for the sensitivity study only);
 // - the wall does no work, whatever force it exerts: no stress-work flux;
 // - an inelastic wall (walls.thermal = "inelastic", brief §4) takes the energy flux
 //   (1 - e_w^2) g0 n T sqrt(T / 2 pi) out of the cell next to it.

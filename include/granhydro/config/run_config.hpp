@@ -51,6 +51,10 @@ struct WallConfig {
   WallSlip slip = WallSlip::free_slip;  // frictionless grains on a smooth wall: no wall shear
   WallThermal thermal = WallThermal::adiabatic;
   double e_wall = 0.7;  // wall restitution for the inelastic sink
+  // false (the physics): the wall only pushes, the total normal momentum flux through it is >= 0.
+  // true lets the viscous normal stress pull on a departing layer (the sensitivity study of
+  // docs/validation.md; boundary/wall_faces.hpp).
+  bool viscous_pull = false;
 };
 
 struct FloorConfig {
@@ -134,6 +138,18 @@ struct OutputConfig {
   long summary_cycles = 6;  // mean and standard deviation over the last N cycles (BD11: 6)
 };
 
+// `granhydro sweep` (BD11 §IV): one run per f* = fstar_min, fstar_min + fstar_step, ... <= fstar_max
+// at the config's Gamma, each spinup_cycles of spin-up and then measured_cycles measured, with a
+// snapshot of the pattern at phase pattern_phase of every measured cycle. `run` ignores it.
+struct SweepConfig {
+  double fstar_min = 0.2;
+  double fstar_max = 0.5;
+  double fstar_step = 0.05;
+  double spinup_cycles = 250.0;  // BD11: 250 cycles from a flat layer
+  long measured_cycles = 6;      // BD11: "data is taken from the next six cycles"
+  double pattern_phase = 0.0;    // ft mod 1 of the pattern snapshots
+};
+
 struct SimConfig {
   GridConfig grid;
   // The defaults of the constitutive model (physics/granular.hpp has none of its own): e, nu_max,
@@ -147,6 +163,7 @@ struct SimConfig {
   ProblemConfig problem;
   RunControl run;
   OutputConfig output;
+  SweepConfig sweep;
 };
 
 }  // namespace granhydro

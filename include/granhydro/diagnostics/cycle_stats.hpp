@@ -19,6 +19,11 @@ struct CycleRow {
   long steps = 0;
   double dt_sum = 0;  // mean dt = dt_sum / steps
   double ma_max = 0;  // max over the cycle's steps of the 1%-mass Mach number
+  // The same over the steps in contact with the plate only (the plate force above kContactForce):
+  // BD11's "Mach number of the layer with respect to the plate during collision". At Delta = sigma
+  // the all-steps maximum is often set in flight by the thin, cold cell the departing layer leaves
+  // next to the plate (docs/validation.md), which this one excludes.
+  double ma_max_contact = 0;
   // Time integrals over the cycle, sum of dt x the value after the step; / dt_sum for the mean.
   double dpdz_dt = 0;                    // of the 1%-mass |dp/dz| (BD11's <|dp/dz|_max>)
   double dpdx_dt = 0;                    // of the 1%-mass |dp/dx| (BD11's <|dp/dx|_max>)
@@ -71,6 +76,7 @@ class CycleStats {
     ++row_.steps;
     row_.dt_sum += dt;
     row_.ma_max = std::fmax(row_.ma_max, d.ma_1pct);
+    if (contact) row_.ma_max_contact = std::fmax(row_.ma_max_contact, d.ma_1pct);
     // A time average: each step's value after it stands for the whole step (BD11 averages "over
     // all times in the cycle"; the steps' dt vary through a cycle, so each counts for its dt).
     row_.dpdz_dt += dt * d.dpdz_1pct;
@@ -101,6 +107,7 @@ class CycleStats {
     s["cycle_steps"] = double(row_.steps);
     s["cycle_dt_sum"] = row_.dt_sum;
     s["cycle_ma_max"] = row_.ma_max;
+    s["cycle_ma_max_contact"] = row_.ma_max_contact;
     s["cycle_dpdz_dt"] = row_.dpdz_dt;
     s["cycle_dpdx_dt"] = row_.dpdx_dt;
     s["cycle_ux_mass_dt"] = row_.ux_mass_dt;
@@ -120,6 +127,7 @@ class CycleStats {
     row_.steps = long(get("cycle_steps"));
     row_.dt_sum = get("cycle_dt_sum");
     row_.ma_max = get("cycle_ma_max");
+    row_.ma_max_contact = get("cycle_ma_max_contact");
     row_.dpdz_dt = get("cycle_dpdz_dt");
     row_.dpdx_dt = get("cycle_dpdx_dt");
     row_.ux_mass_dt = get("cycle_ux_mass_dt");

@@ -16,11 +16,11 @@
 namespace granhydro {
 
 // The quantities summarised, named as their cycles.csv columns.
-constexpr int kSummaryQuantities = 10;
+constexpr int kSummaryQuantities = 11;
 inline const char* summary_quantity_name(int q) {
   constexpr const char* names[kSummaryQuantities] = {
-      "ma_max_1pct",     "dpdz_1pct_mean", "dpdx_1pct_mean", "ux_mass_mean", "ux_layer_mean",
-      "plate_force_max", "takeoff_phase",  "landing_phase",  "steps",        "dt_mean"};
+      "ma_max_1pct",     "ma_max_contact", "dpdz_1pct_mean", "dpdx_1pct_mean", "ux_mass_mean", "ux_layer_mean",
+      "plate_force_max", "takeoff_phase",  "landing_phase",  "steps",          "dt_mean"};
   return q >= 0 && q < kSummaryQuantities ? names[q] : "?";
 }
 
@@ -39,6 +39,7 @@ class CycleSummary {
     Sample s;
     s.cycle = double(r.cycle);
     const double v[kSummaryQuantities] = {r.ma_max,
+                                          r.ma_max_contact,
                                           r.time_mean(r.dpdz_dt),
                                           r.time_mean(r.dpdx_dt),
                                           r.time_mean(r.ux_mass_dt),
@@ -103,7 +104,7 @@ class CycleSummary {
     double value[kSummaryQuantities] = {};
   };
   // The phases are -1 in a cycle without that transition: such a cycle has no value for them.
-  static bool has(int q, const Sample& s) { return !(q == 6 || q == 7) || s.value[q] >= 0; }
+  static bool has(int q, const Sample& s) { return !(q == 7 || q == 8) || s.value[q] >= 0; }
   static std::string key(size_t i, const char* what) { return "summary_" + std::to_string(i) + "_" + what; }
 
   std::deque<Sample> recent_;

@@ -36,4 +36,8 @@ void write_snapshot(const std::string& path, const GridShape& grid, const Snapsh
 // Read a field of a snapshot back (for tests and tools). Throws IoError.
 std::vector<double> read_snapshot_field(const std::string& path, const std::string& name);
 
+// Read a snapshot's grid and its numeric attributes (time, cycle, phase, step, plate_z, plate_v,
+// g_eff; config and version are left empty). Throws IoError.
+SnapshotMeta read_snapshot_meta(const std::string& path, GridShape* grid);
+
 }  // namespace granhydro
