@@ -204,3 +204,25 @@ TEST(StepDiagnostics, EveryColumnIsDocumentedAndEveryValueFinite) {
   for (const char* name : {"ma_1pct", "dpdz_1pct", "dpdx_1pct", "ux_mass_mean", "ux_layer_mean", "z_cm"})
     EXPECT_GT(number(hist.back()[column(hist[0], name)]), 0.0) << name;
 }
+
+// walls.viscous_pull (the sensitivity study of docs/validation.md): by default the wall only
+// pushes, so the plate force over a cycle never falls below zero (beyond the round-off of the
+// RK stages' combination); with the rule off, the viscous normal stress pulls on the departing
+// layer and the plate force goes clearly negative.
+TEST(StepDiagnostics, ThePlatePullsOnTheLayerOnlyWithViscousPull) {
+  char tmpl[] = "/tmp/granhydro_pull_XXXXXX";
+  const std::string root = mkdtemp(tmpl);
+  const std::string config = write_config(root, root + "/run", 100, 1);
+  double least[2] = {0, 0};
+  for (int pull = 0; pull < 2; ++pull) {
+    const SimConfig cfg = parse_config_file(config, {pull ? "walls.viscous_pull=true" : "walls.viscous_pull=false"});
+    Simulation sim(cfg);
+    const double weight = sim.totals().mass * cfg.drive.g, t_end = sim.plate().period();
+    while (sim.time() < t_end) {
+      sim.step_towards(t_end);
+      least[pull] = std::fmin(least[pull], sim.diagnostics().plate_force / weight);
+    }
+  }
+  EXPECT_GT(least[0], -1e-2) << "the wall pulled although walls.viscous_pull = false";
+  EXPECT_LT(least[1], -5e-2) << "walls.viscous_pull = true did not let the wall pull";
+}
