@@ -17,13 +17,14 @@ endif()
 add_test(NAME scripts.format_check_catches_a_misformatted_file
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.format_check_catches_a_misformatted_file PROPERTIES LABELS scripts TIMEOUT 60)
-# The analysis tools (tools/pattern.py, shock.py, bd11_figures.py, sweep_figures.py; docs/analysis.md),
+# The analysis tools (tools/pattern.py, shock.py, bd11_figures.py, sweep_figures.py, mach_sensitivity.py;
+# docs/analysis.md),
 # label `unit`: their numbers on synthetic fields with known answers, their figures on a synthetic
 # run folder and sweep table written with h5py (tests/tools/synthetic_run.py), so they need neither
 # the solver nor the C++ snapshot writer. Each writes under its own folder of the build tree; Agg
 # backend and a private matplotlib cache, as the io tests.
 set(_tools_py_dir ${CMAKE_CURRENT_BINARY_DIR}/tools_py)
-foreach(_analysis pattern shock figures)
+foreach(_analysis pattern shock figures mach_sensitivity)
   add_test(NAME tools.${_analysis}_python
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_${_analysis}.py ${PROJECT_SOURCE_DIR}/tools
                    ${_tools_py_dir}/${_analysis})
