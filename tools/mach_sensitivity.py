@@ -70,6 +70,22 @@ def profile_numbers(path, where):
     return ft, float(prof["nu"][0]), res["z_mach"], float(np.max(prof["Ma"][above])) if above.any() else math.nan
 
 
+def gravity(folder):
+    """drive.g of the run's config.toml (1 if the file or the key is missing)."""
+    section = ""
+    try:
+        with open(os.path.join(folder, "config.toml")) as f:
+            for line in f:
+                line = line.split("#")[0].strip()
+                if line.startswith("["):
+                    section = line.strip("[]")
+                elif section == "drive" and line.replace(" ", "").startswith("g="):
+                    return float(line.split("=", 1)[1])
+    except OSError:
+        pass
+    return 1.0
+
+
 def run_row(folder, last=6, where="peak", phases=(0.0, 0.1)):
     """dict of the table's numbers for one run folder."""
     rows = read_rows(os.path.join(folder, "cycles.csv"))[-last:]
@@ -81,7 +97,7 @@ def run_row(folder, last=6, where="peak", phases=(0.0, 0.1)):
         row["approx"] = False
     else:
         history = read_rows(os.path.join(folder, "history.csv"))
-        weight = float(history[0]["mass"])  # g = 1
+        weight = float(history[0]["mass"]) * gravity(folder)
         m = contact_maxima(history, weight, set(cyc))
         row["ma_contact"] = mean_sd([m.get(c, math.nan) for c in cyc])
         row["approx"] = True

@@ -16,4 +16,15 @@ int report_error(int code, const std::string& msg) {
 // parse_config_* refused anything else already).
 void check_runnable(const SimConfig& c, bool restart) { check_memory(c, restart); }
 
+bool run_owned_file(const std::string& name) {
+  const auto ends_with = [&name](const char* tail) {
+    const std::string t(tail);
+    return name.size() >= t.size() && name.compare(name.size() - t.size(), t.size(), t) == 0;
+  };
+  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "cycles_summary.csv" ||
+         name == "history.csv.old-columns" || name == "cycles.csv.old-columns" || name == "checkpoint.h5" ||
+         name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
+         (name.rfind("snap_", 0) == 0 && (ends_with(".h5") || ends_with(".h5.tmp")));
+}
+
 }  // namespace granhydro

@@ -21,13 +21,6 @@ namespace fs = std::filesystem;
 namespace granhydro {
 namespace {
 
-// Files the run owns in its output folder (removed by --overwrite, nothing else is touched).
-bool owned_file(const std::string& name) {
-  return name == "config.toml" || name == "history.csv" || name == "cycles.csv" || name == "cycles_summary.csv" ||
-         name == "checkpoint.h5" || name == "checkpoint.h5.tmp" || name == "snapshots.xmf" || name == "snapshots.txt" ||
-         (name.rfind("snap_", 0) == 0 && (name.size() > 3 && name.substr(name.size() - 3) == ".h5"));
-}
-
 // A restart continues the checkpoint's physics, grid and numerics bit for bit: only the keys of
 // [run] (when to stop) and [output] may change. Malformed overrides are left to the parser.
 void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
@@ -93,7 +86,7 @@ int run_program(const RunOptions& opt) {
                  ": pass --overwrite to replace its run, or set output.dir (e.g. --set output.dir=\"" + dir + "-2\")");
     if (!empty)
       for (const auto& e : fs::directory_iterator(dir, ec))
-        if (owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
+        if (run_owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
   }
   fs::create_directories(dir, ec);
   if (ec) return report_error(1, "cannot create output folder " + dir + ": " + ec.message());

@@ -226,9 +226,6 @@ void write_sweep_table(const std::string& folder, const SweepTable& rows, const 
     for (size_t c = 0; c < r->size(); ++c) csv += (c ? "," : "") + (*r)[c];
     csv += "\n";
   }
-  const std::string csv_path = folder + "/sweep.csv";
-  fileutil::replace_file(csv_path, csv, /*sync=*/true, csv_path);
-
   // sweep.h5: one float64 dataset per numeric column, rows in f* order; the folder names follow
   // from f* (fstar_%.4f) and are left out.
   const std::string h5_path = folder + "/sweep.h5";
@@ -245,6 +242,10 @@ void write_sweep_table(const std::string& folder, const SweepTable& rows, const 
   }
   const h5::FileImage image = h5::close_to_image(f, h5_path);
   fileutil::replace_file(h5_path, image.bytes.get(), image.size, /*sync=*/true, h5_path);
+  // sweep.csv last: it is the record of which frequencies are done, so a kill between the two
+  // files leaves the row missing from both rather than a sweep.h5 that lags for good.
+  const std::string csv_path = folder + "/sweep.csv";
+  fileutil::replace_file(csv_path, csv, /*sync=*/true, csv_path);
 }
 
 }  // namespace granhydro

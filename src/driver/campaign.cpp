@@ -130,10 +130,8 @@ class Runner {
       if (opt_.stop_request && *opt_.stop_request != 0) {
         const int sig = *opt_.stop_request;
         checkpoint();
-        std::fprintf(stderr,
-                     "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n"
-                     "  granhydro run --restart %s\n",
-                     sig, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
+        std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n  %s\n", sig,
+                     ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
         result = {CampaignEnd::stop_request, sig};
         break;
       }
@@ -141,8 +139,8 @@ class Runner {
         checkpoint();
         std::fprintf(stderr,
                      "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
-                     "continue with\n  granhydro run --restart %s\n",
-                     o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(), ckpt_path_.c_str());
+                     "continue with\n  %s\n",
+                     o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
         result.end = CampaignEnd::wall_limit;
         break;
       }
@@ -157,6 +155,9 @@ class Runner {
   }
 
  private:
+  std::string resume_hint() const {
+    return opt_.resume_hint.empty() ? "granhydro run --restart " + ckpt_path_ : opt_.resume_hint;
+  }
   // Rewritten after every cycle: the last N cycles so far, consistent with cycles.csv after a kill.
   void write_cycle_summary() {
     CsvLog log(dir_ + "/cycles_summary.csv", summary_columns(), -1.0);

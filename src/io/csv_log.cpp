@@ -1,5 +1,7 @@
 #include "granhydro/io/csv_log.hpp"
 
+#include "granhydro/io/durable_file.hpp"
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -23,18 +25,26 @@ bool first_column(const std::string& line, double& v) {
 
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns, double keep_below)
     : path_(path), columns_(columns.size()) {
+  std::string header;
+  for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
   std::vector<std::string> kept;
   if (keep_below >= 0) {
     std::ifstream in(path);
     std::string line;
     double v;
-    while (std::getline(in, line))
+    bool same_columns = true;
+    if (std::getline(in, line)) same_columns = line == header;
+    while (same_columns && std::getline(in, line))
       if (first_column(line, v) && v < keep_below) kept.push_back(line);
+    // A file written by a granhydro with other columns (a restart of an older run): its rows
+    // cannot go under this header, so the file is kept aside whole and this one starts afresh.
+    if (!same_columns) {
+      in.close();
+      fileutil::rename_into_place(path, path + ".old-columns", path);
+    }
   }
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) fail(path, "cannot open");
-  std::string header;
-  for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
   if (std::fprintf(f_, "%s\n", header.c_str()) < 0) fail(path, "write failed");
   for (const auto& l : kept)
     if (std::fprintf(f_, "%s\n", l.c_str()) < 0) fail(path, "write failed");

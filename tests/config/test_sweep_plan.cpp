@@ -40,6 +40,20 @@ TEST(SweepPlan, RefusesEmptyHugeAndCollidingLists) {
   s.fstar_max = 0.2005;
   s.fstar_step = 2e-5;  // 26 frequencies, several per folder name
   EXPECT_THROW(sweep_points(s), ConfigError);
+  s = SweepConfig{};
+  s.pattern_phase = 0.3;  // not on the quarter-cycle snapshot schedule
+  EXPECT_THROW(sweep_points(s), ConfigError);
+}
+
+TEST(SweepPlan, AFinerStepNamesTheSameFrequencyExactly) {
+  SweepConfig coarse, fine;
+  fine.fstar_step = 0.01;
+  const auto a = sweep_points(coarse), b = sweep_points(fine);
+  ASSERT_EQ(b.size(), 31u);
+  EXPECT_EQ(a[3].folder, "fstar_0.3500");
+  EXPECT_EQ(b[15].folder, "fstar_0.3500");
+  EXPECT_EQ(a[3].fstar, b[15].fstar) << "the same folder must hold the same f*, bit for bit";
+  EXPECT_EQ(a[3].fstar, 0.35);
 }
 
 TEST(SweepPlan, RunConfigOfOneFrequency) {
@@ -54,10 +68,17 @@ TEST(SweepPlan, RunConfigOfOneFrequency) {
   EXPECT_EQ(r.run.cycles, 26.0);
   EXPECT_EQ(r.output.summary_cycles, 6);
   EXPECT_EQ(r.output.dir, "out/sweep/fstar_0.3500");
-  // one snapshot per measured cycle at phase 0.5: 20.5, 21.5, ..., 25.5
-  EXPECT_EQ(r.output.snapshot_phase, 1.0);
-  EXPECT_EQ(r.output.snapshot_from, 20.5);
+  // snapshots every quarter cycle through the measured cycles (20, 20.25, ..., 25.75): those at
+  // phase 0.5 are the pattern's; at phase 0, one per cycle
+  EXPECT_EQ(r.output.snapshot_phase, 0.25);
+  EXPECT_EQ(r.output.snapshot_from, 20.0);
   EXPECT_EQ(r.output.snapshot_to, 26.0);
   EXPECT_EQ(r.output.snapshot_steps, 0);
+  EXPECT_EQ(r.run.max_steps, 0);
   EXPECT_NO_THROW(validate(r));
+  c.sweep.pattern_phase = 0.0;
+  c.run.max_steps = 5;
+  const SimConfig r0 = sweep_run_config(c, {0.35, "fstar_0.3500"});
+  EXPECT_EQ(r0.output.snapshot_phase, 1.0);
+  EXPECT_EQ(r0.run.max_steps, 0) << "a step limit would end the run before its measured cycles";
 }

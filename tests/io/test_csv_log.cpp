@@ -56,6 +56,24 @@ TEST(CsvLog, RestartKeepsRowsBeforeTheCheckpointOnly) {
   EXPECT_EQ(firsts, "step 1 2 3 ");
 }
 
+// A restart of a run whose log has other columns (an older granhydro): the old file is kept aside
+// whole, and the new one starts with the new header, so no row sits under the wrong columns.
+TEST(CsvLog, RestartOfALogWithOtherColumnsKeepsTheOldFileAside) {
+  granhydro::testing::TempDir dir;
+  const std::string path = dir.file("log.csv");
+  {
+    CsvLog log(path, {"step", "time", "bound"}, -1);
+    log.write({CsvCell::count(1), CsvCell::exact(0.5), CsvCell::text("acoustic")});
+  }
+  const std::string old = text_of(path);
+  {
+    CsvLog log(path, {"step", "time", "x", "bound"}, 3.0);
+    log.write(row(3));
+  }
+  EXPECT_EQ(text_of(path + ".old-columns"), old);
+  EXPECT_EQ(text_of(path), "step,time,x,bound\n3,0.30000000000000004,0.6667,acoustic\n");
+}
+
 TEST(CsvLog, RowOfTheWrongWidthIsRefused) {
   granhydro::testing::TempDir dir;
   CsvLog log(dir.file("log.csv"), {"a", "b"}, -1);

@@ -3,7 +3,8 @@
 # continues when the same command runs again: the finished frequencies are not redone (their
 # folders untouched), the unfinished one continues from its checkpoint, and the table equals an
 # uninterrupted sweep's byte for byte. Also: another sweep's folder is refused (exit 2, nothing
-# changed), and a longer f* list reuses the rows already there.
+# changed), a longer f* list reuses the rows already there, --overwrite starts afresh, and a
+# non-empty folder without a sweep is never written into.
 set -u
 exe=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -78,6 +79,19 @@ grep -q 'holds another sweep: its drive.Gamma' "$work/d.log" || fail "message do
 [ "$(grep -c 'done before' "$work/e.log")" -eq 3 ] || fail "longer list: the 3 rows were not reused: $(cat "$work/e.log")"
 [ "$(wc -l < "$work/a/sweep.csv")" -eq 5 ] || fail "longer list: not 4 rows"
 [ "$(head -4 "$work/a/sweep.csv")" = "$(cat "$work/b/sweep.csv")" ] || fail "longer list: the old rows changed"
+
+# --overwrite on the same sweep starts afresh: nothing is "done before", the table is the same
+"$exe" sweep "$work/s.toml" --set output.dir=\"$work/c\" --overwrite > "$work/f.log" 2>&1 || fail "--overwrite: rc $?"
+if grep -q 'done before' "$work/f.log"; then fail "--overwrite kept rows"; fi
+cmp "$work/b/sweep.csv" "$work/c/sweep.csv" || fail "the table after --overwrite differs"
+
+# a non-empty folder that holds no sweep: refused with or without --overwrite, its files untouched
+mkdir -p "$work/g/fstar_0.3000" && echo mine > "$work/g/fstar_0.3000/notes.txt"
+for flag in "" --overwrite; do
+  "$exe" sweep "$work/s.toml" --set output.dir=\"$work/g\" $flag > "$work/g.log" 2>&1; rc=$?
+  [ $rc -eq 2 ] || fail "a folder without sweep.toml ($flag): rc $rc, not 2"
+done
+[ "$(ls "$work/g" "$work/g/fstar_0.3000" | tr '\n' ' ')" = "$work/g: fstar_0.3000  $work/g/fstar_0.3000: notes.txt " ] || fail "the foreign folder changed: $(ls -R "$work/g")"
 
 echo "$fails failed"
 [ $fails -eq 0 ]

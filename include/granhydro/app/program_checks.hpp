@@ -1,5 +1,5 @@
 #pragma once
-// Checks the `run` and `check` commands share, before anything is written.
+// Checks and policies the `run`, `sweep` and `check` commands share, before anything is written.
 #include <string>
 
 #include "granhydro/config/run_config.hpp"
@@ -11,5 +11,9 @@ int report_error(int code, const std::string& msg);
 
 // That the grid fits in memory; throws ConfigError.
 void check_runnable(const SimConfig& c, bool restart = false);
+
+// The files a run owns in its output folder: --overwrite (and a sweep starting a frequency
+// afresh) removes these and nothing else.
+bool run_owned_file(const std::string& name);
 
 }  // namespace granhydro

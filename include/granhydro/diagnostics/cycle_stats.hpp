@@ -23,7 +23,7 @@ struct CycleRow {
   // BD11's "Mach number of the layer with respect to the plate during collision". At Delta = sigma
   // the all-steps maximum is often set in flight by the thin, cold cell the departing layer leaves
   // next to the plate (docs/validation.md), which this one excludes.
-  double ma_max_contact = 0;
+  double ma_max_contact = -1;  // -1: no step of the cycle was in contact
   // Time integrals over the cycle, sum of dt x the value after the step; / dt_sum for the mean.
   double dpdz_dt = 0;                    // of the 1%-mass |dp/dz| (BD11's <|dp/dz|_max>)
   double dpdx_dt = 0;                    // of the 1%-mass |dp/dx| (BD11's <|dp/dx|_max>)

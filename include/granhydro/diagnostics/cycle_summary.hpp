@@ -103,8 +103,9 @@ class CycleSummary {
     double cycle = 0;
     double value[kSummaryQuantities] = {};
   };
-  // The phases are -1 in a cycle without that transition: such a cycle has no value for them.
-  static bool has(int q, const Sample& s) { return !(q == 7 || q == 8) || s.value[q] >= 0; }
+  // The in-contact Ma_max and the phases are -1 in a cycle without contact or without that
+  // transition: such a cycle has no value for them.
+  static bool has(int q, const Sample& s) { return !(q == 1 || q == 7 || q == 8) || s.value[q] >= 0; }
   static std::string key(size_t i, const char* what) { return "summary_" + std::to_string(i) + "_" + what; }
 
   std::deque<Sample> recent_;

@@ -18,6 +18,9 @@ struct CampaignOptions {
   // Updated after every checkpoint written, so a caller that catches an exception can still say
   // where the last good one is.
   std::string* last_checkpoint = nullptr;
+  // The command a stopped campaign tells the user to continue with; empty: `granhydro run
+  // --restart <its checkpoint>` (a sweep names its own command instead).
+  std::string resume_hint;
 };
 
 enum class CampaignEnd { finished, wall_limit, stop_request };

@@ -27,7 +27,9 @@ class CsvLog {
  public:
   // Opens path and writes the header. keep_below >= 0 (a restart): the existing file's rows whose
   // first column (a step or a cycle) is below keep_below are kept, the later ones (not reached by
-  // the checkpoint) dropped; keep_below < 0 starts a new file. Throws IoError.
+  // the checkpoint) dropped; keep_below < 0 starts a new file. An existing file whose header is not
+  // `columns` (written by a granhydro with other columns) is renamed to path + ".old-columns" and
+  // the new file holds the header alone. Throws IoError.
   CsvLog(const std::string& path, const std::vector<std::string>& columns, double keep_below);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
