@@ -121,7 +121,7 @@ def fmt(ms, digits=3):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
+    p.add_argument("runs", nargs="+", help="LABEL=RUN_DIR (split at the last =)")
     p.add_argument("--cycles", type=int, default=6)
     p.add_argument("--x", default="peak", help="peak or valley: the column of the profile")
     p.add_argument("--phases", default="0,0.1", help="phases ft mod 1 of the profiles, comma-separated")
@@ -134,7 +134,7 @@ def main(argv=None):
     print("|---" * (4 + len(phases)) + "|")
     rows = []
     for spec in a.runs:
-        label, _, folder = spec.partition("=")
+        label, _, folder = spec.rpartition("=")
         r = run_row(folder, a.cycles, a.x, phases)
         rows.append((label, r))
         line = f"| {label} | {r['cycles']} | {fmt(r['ma_all'])} | {'≈ ' if r['approx'] else ''}{fmt(r['ma_contact'])} |"
