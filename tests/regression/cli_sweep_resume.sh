@@ -42,6 +42,22 @@ export OMP_NUM_THREADS=1
 [ -s "$work/a/sweep.h5" ] || fail "no sweep.h5"
 grep -q '^fstar_0.3000,0.3,2.2,4,3,' "$work/a/sweep.csv" || fail "first row: $(sed -n 2p "$work/a/sweep.csv")"
 if grep -q ',nan,\|,inf,' "$work/a/sweep.csv"; then fail "a cell is not finite: $(cat "$work/a/sweep.csv")"; fi
+# sweep.h5 holds the same numbers, one dataset per numeric column, and the sweep's config
+if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import h5py' 2> /dev/null; then
+  /usr/bin/python3 - "$work/a" <<'PY' || fail "sweep.h5 differs from sweep.csv"
+import csv, sys, h5py
+folder = sys.argv[1]
+rows = list(csv.DictReader(open(folder + "/sweep.csv")))
+with h5py.File(folder + "/sweep.h5", "r") as h:
+    assert h.attrs["format"] == "granhydro-sweep" and "[sweep]" in h.attrs["config"], dict(h.attrs)
+    for col in rows[0]:
+        if col == "folder":
+            continue
+        got = list(h[col][...])
+        want = [float(r[col]) for r in rows]
+        assert got == want, (col, got, want)
+PY
+fi
 
 # SIGKILL once the second frequency has its first checkpoint
 "$exe" sweep "$work/s.toml" --set output.dir=\"$work/b\" > "$work/b1.log" 2>&1 &
