@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
       "sweep", "Run BD11's frequency sweep of a config's [sweep] section into one table; again to resume");
   cmd_sweep->add_option("config", sweep.config_path, "TOML configuration file with a [sweep] section")->required();
   cmd_sweep->add_option("--set", sweep.overrides, "override a key: section.key=value (repeatable)");
-  cmd_sweep->add_flag("--overwrite", sweep.overwrite, "replace another sweep (or other files) in the output folder");
+  cmd_sweep->add_flag("--overwrite", sweep.overwrite,
+                      "start the sweep in the output folder afresh (its own files only)");
   cmd_sweep->add_flag("--quiet", sweep.quiet, "no progress lines");
 
   std::string check_path;

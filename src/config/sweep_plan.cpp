@@ -9,9 +9,13 @@
 namespace granhydro {
 
 std::vector<SweepPoint> sweep_points(const SweepConfig& s) {
-  if (std::fabs(s.pattern_phase * 4.0 - std::round(s.pattern_phase * 4.0)) > 1e-9)
-    throw ConfigError("sweep.pattern_phase = " + std::to_string(s.pattern_phase) +
-                      ": must be one of 0, 0.25, 0.5, 0.75 (the phases of the snapshot schedule)");
+  if (std::fabs(s.pattern_phase * 4.0 - std::round(s.pattern_phase * 4.0)) > 1e-9) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg,
+                  "sweep.pattern_phase = %g: must be one of 0, 0.25, 0.5, 0.75 (the phases of the snapshot schedule)",
+                  s.pattern_phase);
+    throw ConfigError(msg);
+  }
   if (s.fstar_max < s.fstar_min) {
     char msg[200];
     std::snprintf(msg, sizeof msg, "sweep.fstar_max = %g is below sweep.fstar_min = %g: it must be >= fstar_min",

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "granhydro/config/config_file.hpp"
+#include "granhydro/config/sweep_plan.hpp"
 #include "problem_checks.hpp"
 #include "value_text.hpp"
 
@@ -123,6 +124,16 @@ void check_config(const SimConfig& c, const SetMap* set) {
     const SetAt* s = d ? setting_of(*d, set) : nullptr;
     return s ? s->where : std::string();
   });
+  // [sweep]'s list (only `granhydro sweep` runs it, but a broken file is refused by every command),
+  // placed at the key its message starts with.
+  try {
+    sweep_points(c.sweep);
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    const KeyDef* d = find_key(msg.substr(0, msg.find(' ')));
+    const SetAt* s = d ? setting_of(*d, set) : nullptr;
+    fail(s ? s->where : "", msg);
+  }
 }
 
 }  // namespace granhydro::config
