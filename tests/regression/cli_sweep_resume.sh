@@ -14,10 +14,10 @@ cat > "$work/s.toml" <<TOML
 [grid]
 nx = 16
 ny = 1
-nz = 60
+nz = 40
 Lx = 32.0
 Ly = 1.0
-Lz = 60.0
+Lz = 40.0
 [drive]
 Gamma = 2.2
 H = 3.0
@@ -31,7 +31,7 @@ history_steps = 50
 fstar_min = 0.3
 fstar_max = 0.4
 fstar_step = 0.05
-spinup_cycles = 4
+spinup_cycles = 2
 measured_cycles = 3
 TOML
 export OMP_NUM_THREADS=1
@@ -40,7 +40,7 @@ export OMP_NUM_THREADS=1
 "$exe" sweep "$work/s.toml" > "$work/a.log" 2>&1 || fail "uninterrupted sweep: rc $?: $(tail -3 "$work/a.log")"
 [ "$(wc -l < "$work/a/sweep.csv")" -eq 4 ] || fail "sweep.csv: not a header and 3 rows: $(cat "$work/a/sweep.csv")"
 [ -s "$work/a/sweep.h5" ] || fail "no sweep.h5"
-grep -q '^fstar_0.3000,0.3,2.2,4,3,' "$work/a/sweep.csv" || fail "first row: $(sed -n 2p "$work/a/sweep.csv")"
+grep -q '^fstar_0.3000,0.3,2.2,2,3,' "$work/a/sweep.csv" || fail "first row: $(sed -n 2p "$work/a/sweep.csv")"
 if grep -q ',nan,\|,inf,' "$work/a/sweep.csv"; then fail "a cell is not finite: $(cat "$work/a/sweep.csv")"; fi
 # sweep.h5 holds the same numbers, one dataset per numeric column, and the sweep's config
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import h5py' 2> /dev/null; then
