@@ -20,7 +20,9 @@ import glob
 import math
 import os
 import sys
+import tomllib
 
+import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -60,7 +62,6 @@ def contact_maxima(history, weight, cycles):
 
 def profile_numbers(path, where):
     """(ft, nu at the plate, z_mach, Ma above the shock) of one snapshot's column."""
-    import h5py
     with h5py.File(path, "r") as h:
         ft = float(h.attrs["cycle"])
     x = None if where == "peak" else shock.column_x(path, where)
@@ -72,18 +73,11 @@ def profile_numbers(path, where):
 
 def gravity(folder):
     """drive.g of the run's config.toml (1 if the file or the key is missing)."""
-    section = ""
     try:
-        with open(os.path.join(folder, "config.toml")) as f:
-            for line in f:
-                line = line.split("#")[0].strip()
-                if line.startswith("["):
-                    section = line.strip("[]")
-                elif section == "drive" and line.replace(" ", "").startswith("g="):
-                    return float(line.split("=", 1)[1])
+        with open(os.path.join(folder, "config.toml"), "rb") as f:
+            return float(tomllib.load(f).get("drive", {}).get("g", 1.0))
     except OSError:
-        pass
-    return 1.0
+        return 1.0
 
 
 def run_row(folder, last=6, where="peak", phases=(0.0, 0.1)):
@@ -102,7 +96,6 @@ def run_row(folder, last=6, where="peak", phases=(0.0, 0.1)):
         row["ma_contact"] = mean_sd([m.get(c, math.nan) for c in cyc])
         row["approx"] = True
     snaps = {ph: [] for ph in phases}
-    import h5py
     for p in sorted(glob.glob(os.path.join(folder, "snap_*.h5"))):
         with h5py.File(p, "r") as h:
             c = float(h.attrs["cycle"])

@@ -6,7 +6,6 @@
 #include "granhydro/app/sweep_program.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 
 #include "granhydro/app/program_checks.hpp"
 #include "granhydro/app/run_program.hpp"
+#include "granhydro/boundary/plate.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/config/sweep_plan.hpp"
 #include "granhydro/driver/campaign.hpp"
@@ -225,7 +225,7 @@ int sweep_program(const SweepOptions& opt) {
         bounded.output.wall_limit_s = left;
       }
       // A run whose last checkpoint is its end (killed before its row was written) is measured as it is.
-      const double t_end = run.run.cycles * std::sqrt(run.drive.H / run.drive.g) / run.drive.fstar;
+      const double t_end = run.run.cycles * Plate::from(run.drive).period();
       const bool done = restart && restart->time >= t_end * (1 - 1e-12);
       const CampaignResult r = done ? CampaignResult{} : run_campaign(bounded, restart.get(), co);
       if (r.end != CampaignEnd::finished) {

@@ -83,6 +83,14 @@ if [ $rc -ne 143 ] && [ $rc -ne 0 ]; then fail "SIGTERM: rc $rc, not 143: $(tail
 "$exe" sweep "$work/s.toml" --set output.dir=\"$work/c\" > "$work/c2.log" 2>&1 || fail "after SIGTERM: rc $?"
 cmp "$work/a/sweep.csv" "$work/c/sweep.csv" || fail "the table after SIGTERM differs"
 
+# killed after its last frequency finished but before the table was written: the runs are
+# measured as they are, not stepped again (their logs unchanged), and the table is the same
+cp -r "$work/b" "$work/h" && rm "$work/h/sweep.csv" "$work/h/sweep.h5"
+logs=$(cd "$work/h" && md5sum fstar_*/history.csv fstar_*/cycles.csv)
+"$exe" sweep "$work/s.toml" --set output.dir=\"$work/h\" > "$work/h.log" 2>&1 || fail "table lost: rc $?"
+cmp "$work/b/sweep.csv" "$work/h/sweep.csv" || fail "the table remade from finished runs differs"
+[ "$logs" = "$(cd "$work/h" && md5sum fstar_*/history.csv fstar_*/cycles.csv)" ] || fail "finished runs were stepped again"
+
 # another sweep (a different Gamma) in the same folder: refused, nothing changed
 before=$(cd "$work/a" && md5sum sweep.csv sweep.toml)
 "$exe" sweep "$work/s.toml" --set drive.Gamma=2.5 > "$work/d.log" 2>&1; rc=$?

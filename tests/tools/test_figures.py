@@ -21,22 +21,13 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import numpy as np  # noqa: E402
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools, outdir = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_test import check, finish, setup  # noqa: E402
+
+tools, outdir = setup(sys.argv)
 import bd11_figures  # noqa: E402
 import sweep_figures  # noqa: E402
 import synthetic_run  # noqa: E402
-
-os.makedirs(outdir, exist_ok=True)
-errors = []
-
-
-def check(cond, what):
-    if not cond:
-        print("FAIL " + what)
-        errors.append(what)
 
 
 def check_png(path):
@@ -113,5 +104,4 @@ with open(bad, "w") as f:
 r = subprocess.run([sys.executable, os.path.join(tools, "sweep_figures.py"), bad], capture_output=True, text=True)
 check(r.returncode != 0 and "ma_max_sd" in r.stderr, f"a table lacking columns is refused by name: {r.stderr}")
 
-print(f"{len(errors)} problem(s)")
-sys.exit(1 if errors else 0)
+finish()

@@ -13,21 +13,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools, outdir = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_test import check, finish, setup  # noqa: E402
+
+tools, outdir = setup(sys.argv)
 import growth_scan  # noqa: E402
 import synthetic_run  # noqa: E402
-
-os.makedirs(outdir, exist_ok=True)
-errors = []
-
-
-def check(cond, what):
-    if not cond:
-        print("FAIL " + what)
-        errors.append(what)
 
 
 series = [(c, 1e-3 * 1.7 ** c, 2) for c in range(10)] + [(10.0, 5.0, 2)]  # a jump after the window
@@ -59,5 +50,4 @@ check(all(k == 3 for _, _, s in rows for _, _, k in s), "the dominant mode is k 
 check(len(rows[0][2]) == 11, f"only the phase-0 snapshots: {len(rows[0][2])}")
 check(os.path.getsize(png) > 1000, "the figure")
 
-print(f"{len(errors)} failed")
-sys.exit(1 if errors else 0)
+finish()

@@ -15,21 +15,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools, outdir = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_test import check, finish, setup  # noqa: E402
+
+tools, outdir = setup(sys.argv)
 import mach_sensitivity as ms  # noqa: E402
 import synthetic_run  # noqa: E402
-
-os.makedirs(outdir, exist_ok=True)
-errors = []
-
-
-def check(cond, what):
-    if not cond:
-        print("FAIL " + what)
-        errors.append(what)
 
 
 # history: weight 5; cycle 1 has contact rows with Ma 4 and 6 and a flight row with Ma 300; the
@@ -76,5 +67,4 @@ check(all(math.isnan(x) for x in r["profiles"][0.1]), f"no snapshot at 0.1: {r['
 rows = ms.main([f"synthetic={run}", "--cycles", "2"])
 check(len(rows) == 1, "the command line")
 
-print(f"{len(errors)} failed")
-sys.exit(1 if errors else 0)
+finish()

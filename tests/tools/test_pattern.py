@@ -20,21 +20,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools, outdir = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_test import check, finish, setup  # noqa: E402
+
+tools, outdir = setup(sys.argv)
 import pattern  # noqa: E402
 import synthetic_run  # noqa: E402
-
-os.makedirs(outdir, exist_ok=True)
-errors = []
-
-
-def check(cond, what):
-    if not cond:
-        print("FAIL " + what)
-        errors.append(what)
 
 
 rng = np.random.default_rng(2011)
@@ -201,5 +192,4 @@ r = subprocess.run([sys.executable, os.path.join(tools, "pattern.py"), os.path.j
                    capture_output=True, text=True)
 check(r.returncode != 0 and "pattern.py:" in r.stderr, f"a missing input fails with a message: {r.stderr}")
 
-print(f"{len(errors)} problem(s)")
-sys.exit(1 if errors else 0)
+finish()

@@ -16,21 +16,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-tools, outdir = sys.argv[1], sys.argv[2]
-sys.path.insert(0, tools)
-sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_test import check, finish, setup  # noqa: E402
+
+tools, outdir = setup(sys.argv)
 import shock  # noqa: E402
 import synthetic_run  # noqa: E402
-
-os.makedirs(outdir, exist_ok=True)
-errors = []
-
-
-def check(cond, what):
-    if not cond:
-        print("FAIL " + what)
-        errors.append(what)
 
 
 def fig2_column(z, z_s):
@@ -97,5 +88,4 @@ out = subprocess.run([sys.executable, os.path.join(tools, "shock.py"), os.path.j
                      capture_output=True, text=True)
 check(out.returncode != 0 and "shock.py:" in out.stderr, f"a missing snapshot fails with a message: {out.stderr}")
 
-print(f"{len(errors)} problem(s)")
-sys.exit(1 if errors else 0)
+finish()
