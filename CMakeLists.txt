@@ -75,10 +75,21 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT "CUDA" IN_LIST Kokkos_DEVIC
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno> $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 endif()
 
+if(GRANHYDRO_MPI)
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  message(STATUS "granhydro: MPI ${MPI_CXX_VERSION} (${MPI_CXX_LIBRARY_VERSION_STRING})")
+  # A parallel HDF5 (Debian: libhdf5-openmpi-dev) lets the ranks write each snapshot and checkpoint
+  # together (io/hdf5_parallel.hpp); with a serial one they gather onto rank 0, which writes.
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(GRANHYDRO_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  message(STATUS "granhydro: MPI ${MPI_CXX_VERSION} (${MPI_CXX_LIBRARY_VERSION_STRING})")
+  if(HDF5_IS_PARALLEL)
+    message(STATUS "granhydro: parallel HDF5: snapshots and checkpoints written by every rank (MPI-IO)")
+  else()
+    message(STATUS "granhydro: serial HDF5: a decomposed run gathers its output onto rank 0 "
+                   "(install libhdf5-openmpi-dev for collective writes)")
+  endif()
 endif()
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)  # toml++, the TOML reader of src/config/

@@ -4,8 +4,9 @@
 #   scripts/setup-deps.sh [packages] [kokkos] [kokkos-debug] [kokkos5-headers]   (default: all)
 #
 # - Debian packages: HDF5 (C API), CLI11, toml++, GoogleTest, Google Benchmark, ccache, OpenMPI
-#   (the `mpi` preset: libopenmpi-dev, openmpi-bin), python3 numpy/h5py/matplotlib (for the
-#   plotting tools, run with /usr/bin/python3).
+#   and parallel HDF5 (the `mpi` preset: libopenmpi-dev, openmpi-bin, libhdf5-openmpi-dev; the
+#   serial presets still find the serial HDF5), python3 numpy/h5py/matplotlib (for the plotting
+#   tools, run with /usr/bin/python3).
 # - Kokkos 3.4.01 for building and running, from Debian 12's `trilinos` source package (the only
 #   Kokkos source this archive serves), built standalone once into the cache:
 #     $GRANHYDRO_CACHE/kokkos-3.4.01-openmp   OpenMP + Serial, Release (presets openmp, ...)
@@ -25,7 +26,7 @@ sudo_=""; [ "$(id -u)" = 0 ] || sudo_="sudo"
 
 packages() {
   local want=(cmake g++ make libhdf5-dev libcli11-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev clang-format
-              ccache libopenmpi-dev openmpi-bin python3-numpy python3-h5py python3-matplotlib)
+              ccache libopenmpi-dev openmpi-bin libhdf5-openmpi-dev python3-numpy python3-h5py python3-matplotlib)
   local missing=()
   for p in "${want[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,7 +16,7 @@ int report_error(int code, const std::string& msg) {
 
 // That the grid fits in memory (the config's own checks, a run's end included, are config/'s:
 // parse_config_* refused anything else already).
-void check_runnable(const SimConfig& c, bool restart) { check_memory(c, restart); }
+void check_runnable(const SimConfig& c, bool restart, const RankShare& share) { check_memory(c, restart, share); }
 
 bool run_owned_file(const std::string& name) {
   const auto ends_with = [&name](const char* tail) {

@@ -80,11 +80,18 @@ int prepare_folder(const SimConfig& cfg, const RunOptions& opt, bool restart) {
 
 // The config (from its file or the checkpoint) read and checked, and the layout of the ranks:
 // 0, or the exit code with its message in `why` (nothing printed here).
-int load_run(const RunOptions& opt, SimConfig& cfg, std::unique_ptr<CheckpointState>& restart, std::string& why) {
+// ranks_on_node: how many of the program's ranks share this node's memory.
+int load_run(const RunOptions& opt, int ranks_on_node, SimConfig& cfg, std::unique_ptr<CheckpointState>& restart,
+             std::string& why) {
   try {
     if (!opt.restart_path.empty()) {
       try {
-        restart = std::make_unique<CheckpointState>(read_checkpoint(opt.restart_path));
+        // Decomposed with a parallel HDF5: all but the state now, each rank's block once the
+        // layout is known (the campaign); no rank ever holds the whole state. Collective.
+        const Communicator w = Communicator::world();
+        restart = std::make_unique<CheckpointState>(w.size() > 1 && block_writes_available()
+                                                        ? read_checkpoint_meta(opt.restart_path, w.fortran_handle())
+                                                        : read_checkpoint(opt.restart_path));
       } catch (const IoError& e) {
         why = e.what();
         return 2;
@@ -97,16 +104,28 @@ int load_run(const RunOptions& opt, SimConfig& cfg, std::unique_ptr<CheckpointSt
     } else {
       cfg = parse_config_file(opt.config_path, opt.overrides);
     }
-    check_runnable(cfg, restart != nullptr);
   } catch (const ConfigError& e) {
     why = e.what();
     return 2;
   }
+  const Communicator w = Communicator::world();
+  RankShare share;
   try {  // the ranks' layout (--ranks-x/--ranks-y) must fit the grid; one rank always does
-    const Communicator w = Communicator::world();
-    Decomposition::choose(w.size(), w.rank(), cfg.grid.nx, cfg.grid.ny, opt.ranks_x, opt.ranks_y);
+    const Decomposition d =
+        Decomposition::choose(w.size(), w.rank(), cfg.grid.nx, cfg.grid.ny, opt.ranks_x, opt.ranks_y);
+    const Block largest = d.block_of(0, cfg.grid.nx, cfg.grid.ny);  // the first blocks take the remainder
+    share.nx = largest.nx;
+    share.ny = largest.ny;
   } catch (const std::invalid_argument& e) {
     why = std::string("cannot decompose the grid over the MPI ranks: ") + e.what();
+    return 2;
+  }
+  share.whole_outputs = !(w.size() > 1 && block_writes_available());
+  share.ranks_on_node = ranks_on_node;
+  try {
+    check_runnable(cfg, restart != nullptr, share);  // this rank's block, times the ranks of its node
+  } catch (const ConfigError& e) {
+    why = e.what();
     return 2;
   }
   return 0;
@@ -123,7 +142,8 @@ int run_program(const RunOptions& opt) {
     // shared file system can fail one rank's read): every rank learns the worst verdict before
     // anything collective, and the lowest failing rank says why.
     std::string why;
-    double verdict[2] = {double(load_run(opt, cfg, restart, why)), 0.0};
+    const int on_node = world.ranks_on_node();  // collective, so before any rank can fail
+    double verdict[2] = {double(load_run(opt, on_node, cfg, restart, why)), 0.0};
     verdict[1] = verdict[0] != 0 ? -double(world.rank()) : -1e300;  // max: the lowest failing rank
     if (world.size() > 1) world.max(verdict, 2);
     if (verdict[0] != 0) {
@@ -151,6 +171,7 @@ int run_program(const RunOptions& opt) {
     co.last_checkpoint = &last_ckpt;
     co.ranks_x = opt.ranks_x;
     co.ranks_y = opt.ranks_y;
+    co.restart_path = opt.restart_path;
     const CampaignResult r = run_campaign(cfg, restart.get(), co);
     code = r.end == CampaignEnd::finished ? 0 : r.end == CampaignEnd::wall_limit ? kExitStoppedEarly : 128 + r.signal;
   } catch (const SolverError& e) {

@@ -1,5 +1,7 @@
 #include "granhydro/boundary/block_halo.hpp"
 
+#include "granhydro/mesh/loops.hpp"
+
 namespace granhydro {
 namespace {
 
@@ -33,7 +35,11 @@ struct SlabCopy {
 }  // namespace
 
 BlockHalo::BlockHalo(const Grid& block, const Decomposition& d, const Communicator& comm, bool periodic_z)
-    : grid_(block), decomposition_(d), comm_(comm), local_(block, periodic_z, d.ranks_x == 1, d.ranks_y == 1) {}
+    : grid_(block),
+      decomposition_(d),
+      comm_(comm),
+      local_(block, periodic_z, d.ranks_x == 1, d.ranks_y == 1),
+      direct_(kHostMemory || Communicator::accepts_device_memory()) {}
 
 void BlockHalo::exchange_cut(const Array4& a, int dir) const {
   const int nvar = int(a.extent(0));
@@ -43,8 +49,10 @@ void BlockHalo::exchange_cut(const Array4& a, int dir) const {
   if (long(send_.extent(0)) < 2 * count) {
     send_ = Buffer("halo_send", 2 * count);
     recv_ = Buffer("halo_recv", 2 * count);
-    send_host_ = Kokkos::create_mirror_view(send_);
-    recv_host_ = Kokkos::create_mirror_view(recv_);
+    if (!direct_) {
+      send_host_ = Kokkos::create_mirror_view(send_);
+      recv_host_ = Kokkos::create_mirror_view(recv_);
+    }
   }
   const Decomposition& d = decomposition_;
   const int lower = dir == 0 ? d.rank_at(d.cx() - 1, d.cy()) : d.rank_at(d.cx(), d.cy() - 1);
@@ -58,10 +66,16 @@ void BlockHalo::exchange_cut(const Array4& a, int dir) const {
                        SlabCopy{a, Kokkos::subview(send_, low), dir, gh, gh, e0, e1, true});
   Kokkos::parallel_for("halo_pack", Policy(0, count),
                        SlabCopy{a, Kokkos::subview(send_, high), dir, n, gh, e0, e1, true});
-  Kokkos::deep_copy(Kokkos::subview(send_host_, both), Kokkos::subview(send_, both));
-  comm_.exchange_both(send_host_.data(), send_host_.data() + count, recv_host_.data(), recv_host_.data() + count, count,
-                      lower, upper, dir);
-  Kokkos::deep_copy(Kokkos::subview(recv_, both), Kokkos::subview(recv_host_, both));
+  if (direct_) {
+    ExecSpace().fence();  // the packs are done before MPI reads the buffer
+    comm_.exchange_both(send_.data(), send_.data() + count, recv_.data(), recv_.data() + count, count, lower, upper,
+                        dir);
+  } else {
+    Kokkos::deep_copy(Kokkos::subview(send_host_, both), Kokkos::subview(send_, both));
+    comm_.exchange_both(send_host_.data(), send_host_.data() + count, recv_host_.data(), recv_host_.data() + count,
+                        count, lower, upper, dir);
+    Kokkos::deep_copy(Kokkos::subview(recv_, both), Kokkos::subview(recv_host_, both));
+  }
   Kokkos::parallel_for("halo_unpack", Policy(0, count),
                        SlabCopy{a, Kokkos::subview(recv_, low), dir, 0, gh, e0, e1, false});
   Kokkos::parallel_for("halo_unpack", Policy(0, count),

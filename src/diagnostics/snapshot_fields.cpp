@@ -7,6 +7,17 @@ namespace granhydro {
 
 GridShape grid_shape(const Grid& g) { return GridShape{g.nx, g.ny, g.nz, g.dx, g.dy, g.dz}; }
 
+FileBlock file_block(const Grid& block, const Grid& whole, int comm) {
+  FileBlock b;
+  b.whole = grid_shape(whole);
+  b.ox = block.ox;
+  b.oy = block.oy;
+  b.nx = block.nx;
+  b.ny = block.ny;
+  b.comm = comm;
+  return b;
+}
+
 const std::vector<std::string>& snapshot_field_names() {
   static const std::vector<std::string> names = {"nu", "ux", "uy", "uz", "T", "p", "Ma", "dpdx", "dpdz"};
   return names;

@@ -17,6 +17,7 @@
 #include "granhydro/io/csv_log.hpp"
 #include "granhydro/io/snapshot.hpp"
 #include "granhydro/io/xdmf_series.hpp"
+#include "granhydro/mesh/loops.hpp"
 #include "granhydro/version_info.hpp"
 
 namespace granhydro {
@@ -74,7 +75,13 @@ class Runner {
       c.fallback_cells = get("fallback_cells");
       c.step_retries = get("step_retries");
       snap_index_ = long(get("snapshot_index"));
-      sim_.restore(restart->conserved, restart->time, restart->step, restart->dt, c);
+      if (restart->conserved.empty()) {  // read by blocks: each rank its own (collective)
+        CheckpointState mine = *restart;
+        read_checkpoint_block(opt_.restart_path, file_block(), mine);
+        sim_.restore(mine.conserved, restart->time, restart->step, restart->dt, c);
+      } else {
+        sim_.restore(restart->conserved, restart->time, restart->step, restart->dt, c);
+      }
       if (root_) read_series();
       ma_since_history_ = get("ma_since_history");
       // a checkpoint without the key (older) gets the weight of its own state
@@ -204,9 +211,15 @@ class Runner {
     std::printf("granhydro: %s\n", version_string().c_str());
     std::printf("  grid %d x %d x %d (dx %.3g, dy %.3g, dz %.3g), %ld cells; output %s\n", g.nx, g.ny, g.nz, g.dx, g.dy,
                 g.dz, g.cells(), dir_.c_str());
-    if (world_.size() > 1)
-      std::printf("  MPI: %s, blocks of about %d x %d x %d cells\n", sim_.decomposition().describe().c_str(),
-                  sim_.grid().nx, sim_.grid().ny, sim_.grid().nz);
+    if (world_.size() > 1) {
+      std::printf("  MPI: %s, blocks of about %d x %d x %d cells; HDF5 files %s\n",
+                  sim_.decomposition().describe().c_str(), sim_.grid().nx, sim_.grid().ny, sim_.grid().nz,
+                  by_blocks_ ? "written by every rank (parallel HDF5)" : "gathered onto rank 0 (serial HDF5)");
+      if (!kHostMemory)  // as BlockHalo decides
+        std::printf("  MPI halo: %s\n", Communicator::accepts_device_memory()
+                                            ? "device buffers handed to the CUDA-aware MPI"
+                                            : "staged through host buffers (MPI not CUDA-aware)");
+    }
     if (p.driven())
       std::printf("  plate: Gamma %.3g, f* %.3g, f %.4g, A %.4g, period %.4g; running to cycle %.4g (t = %.5g)\n",
                   p.Gamma, cfg_.drive.fstar, p.f, p.A, period_, t_end_ / period_, t_end_);
@@ -277,10 +290,14 @@ class Runner {
     char name[64];
     std::snprintf(name, sizeof name, "snap_%06ld.h5", snap_index_);
     auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
-    for (HostField& f : fields) f.data = sim_.whole_interior(f.data, 1, true);  // gathered onto rank 0
     ++snap_index_;
+    if (by_blocks_) {
+      write_snapshot_block(dir_ + "/" + name, file_block(), meta(), fields);  // collective
+    } else {
+      for (HostField& f : fields) f.data = sim_.whole_interior(f.data, 1, true);  // gathered onto rank 0
+      if (root_) write_snapshot(dir_ + "/" + name, grid_shape(sim_.whole_grid()), meta(), fields);
+    }
     if (!root_) return;
-    write_snapshot(dir_ + "/" + name, grid_shape(sim_.whole_grid()), meta(), fields);
     series_.push_back(SeriesEntry{name, sim_.time(), snapshot_field_names()});
     write_xdmf_series(dir_ + "/snapshots.xmf", grid_shape(sim_.whole_grid()), series_);
     std::ofstream idx(dir_ + "/snapshots.txt", std::ios::app);
@@ -310,7 +327,7 @@ class Runner {
     CheckpointState s;
     s.grid = grid_shape(sim_.whole_grid());
     s.nvar = kNCons;
-    s.conserved = sim_.conserved(true);  // gathered onto rank 0 (collective)
+    s.conserved = by_blocks_ ? sim_.conserved_block() : sim_.conserved(true);  // or gathered onto rank 0
     s.time = sim_.time();
     s.step = sim_.steps();
     s.dt = sim_.last_dt();
@@ -328,15 +345,26 @@ class Runner {
     summary_.save(s.scalars);
     s.config = to_toml(cfg_);
     s.version = version_string();
-    if (root_) write_checkpoint(dir_ + "/checkpoint.h5", s);
+    if (by_blocks_)
+      write_checkpoint_block(dir_ + "/checkpoint.h5", file_block(), s);  // collective
+    else if (root_)
+      write_checkpoint(dir_ + "/checkpoint.h5", s);
     ckpt_path_ = dir_ + "/checkpoint.h5";
     if (opt_.last_checkpoint) *opt_.last_checkpoint = ckpt_path_;
+  }
+
+  // This rank's block of the whole grid, for the files every rank writes together.
+  FileBlock file_block() const {
+    return granhydro::file_block(sim_.fields().grid, sim_.whole_grid(), world_.fortran_handle());
   }
 
   SimConfig cfg_;
   CampaignOptions opt_;
   Communicator world_;
-  bool root_;  // rank 0 (the only one without MPI): it writes the files and the console lines
+  bool root_;  // rank 0 (the only one without MPI): it writes the text files and the console lines
+  // Several ranks and a parallel HDF5: snapshots and checkpoints written by every rank, each its
+  // block (MPI-IO); otherwise gathered onto rank 0, which writes them alone.
+  bool by_blocks_ = world_.size() > 1 && block_writes_available();
   Simulation sim_;
   std::string dir_;
   double period_ = 0, t_end_ = 0;

@@ -1,6 +1,8 @@
 // The memory check before a run (include/granhydro/driver/memory.hpp).
 #include "granhydro/driver/memory.hpp"
 
+#include <algorithm>
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -49,10 +51,13 @@ void take_smaller(AvailableMemory& a, double bytes, const char* source) {
 
 }  // namespace
 
-MemoryEstimate estimate_memory(const SimConfig& c, bool restart) {
-  const Grid g = Grid::make(c.grid.nx, c.grid.ny, c.grid.nz, c.grid.Lx, c.grid.Ly, c.grid.Lz);
+MemoryEstimate estimate_memory(const SimConfig& c, bool restart, const RankShare& share) {
+  const int bx = share.nx > 0 ? share.nx : c.grid.nx, by = share.ny > 0 ? share.ny : c.grid.ny;
+  const Grid g = Grid::make(bx, by, c.grid.nz, c.grid.Lx * bx / c.grid.nx, c.grid.Ly * by / c.grid.ny, c.grid.Lz);
   const double w = sizeof(double);
-  const double cells = double(g.nx) * double(g.ny) * double(g.nz);
+  const double block = double(g.nx) * double(g.ny) * double(g.nz);
+  // the outputs' and the restart's arrays: the whole grid's when gathered, else the block's
+  const double cells = share.whole_outputs ? double(c.grid.nx) * double(c.grid.ny) * double(c.grid.nz) : block;
   const double ghosted = double(g.NX()) * double(g.NY()) * double(g.NZ());
   MemoryEstimate m;
   m.fields = Fields::bytes(g, uses_super_time_stepping(c.numerics));
@@ -113,19 +118,21 @@ std::string memory_text(double bytes) {
   return b;
 }
 
-void check_memory(const SimConfig& c, bool restart) {
+void check_memory(const SimConfig& c, bool restart, const RankShare& share) {
   const GridConfig& gc = c.grid;
   const Grid g = Grid::make(gc.nx, gc.ny, gc.nz, gc.Lx, gc.Ly, gc.Lz);
   char shape[96];
   std::snprintf(shape, sizeof shape, "grid %d x %d x %d (%.4g cells)", gc.nx, gc.ny, gc.nz,
                 double(gc.nx) * double(gc.ny) * double(gc.nz));
-  const MemoryEstimate m = estimate_memory(c, restart);
+  const MemoryEstimate m = estimate_memory(c, restart, share);
   const AvailableMemory a = available_memory();
-  if (a.bytes >= 0 && m.total > a.bytes)
-    throw ConfigError(std::string(shape) + " needs about " + memory_text(m.total) + " of memory (solver arrays " +
-                      memory_text(m.fields) + ", output buffers " + memory_text(m.host) + "), but only " +
-                      memory_text(a.bytes) + " is available (" + a.source +
-                      "); use fewer cells (grid.nx, grid.ny, grid.nz)");
+  const int n = std::max(share.ranks_on_node, 1);
+  const std::string per = n > 1 ? " for each of the " + std::to_string(n) + " ranks on this node" : "";
+  if (a.bytes >= 0 && n * m.total > a.bytes)
+    throw ConfigError(std::string(shape) + " needs about " + memory_text(n * m.total) + " of memory (solver arrays " +
+                      memory_text(m.fields) + ", output buffers " + memory_text(m.host) + per + "), but only " +
+                      memory_text(a.bytes) + " is available (" + a.source + "); use fewer cells (grid.nx, grid.ny, " +
+                      "grid.nz)" + (n > 1 ? " or fewer ranks on a node" : ""));
   // The host kernels walk (k, j) rows with an int index (the flat device loops use a long one).
   const long long rows = (long long)g.NY() * (long long)g.NZ();
   if (rows > INT_MAX)

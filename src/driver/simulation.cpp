@@ -386,27 +386,34 @@ std::vector<double> Simulation::gather_whole(const std::vector<double>& block, i
 }
 
 std::vector<double> Simulation::conserved(bool root_only) const {
+  return gather_whole(conserved_block(), kNCons, root_only);
+}
+
+std::vector<double> Simulation::conserved_block() const {
   const Grid& gr = fields_.grid;
   auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.U);
   std::vector<double> out(kNCons * gr.cells());
   const long cells = gr.cells();
   for (int v = 0; v < kNCons; ++v)
     for_each_interior_cell(gr, [&](int K, int J, int I, long c) { out[v * cells + c] = U(v, K, J, I); });
-  return gather_whole(out, kNCons, root_only);
+  return out;
 }
 
 void Simulation::restore(const std::vector<double>& u, double t, long step, double dt_last, const Counters& c) {
   const Grid& gr = fields_.grid;
   const Grid& w = whole_;
-  if (u.size() != size_t(kNCons) * w.cells())
+  // The whole state, or this rank's block of it (the same thing unless decomposed).
+  const bool block = u.size() == size_t(kNCons) * gr.cells();
+  if (!block && u.size() != size_t(kNCons) * w.cells())
     throw SolverError("restore: state has " + std::to_string(u.size()) + " values, the grid needs " +
-                      std::to_string(kNCons * w.cells()));
+                      std::to_string(kNCons * w.cells()) + " (or this rank's block, " +
+                      std::to_string(kNCons * gr.cells()) + ")");
   HostArray h("U_restore", int(kNCons), gr.NZ(), gr.NY(), gr.NX());
-  // This rank's block of the whole state (all of it unless decomposed).
+  const long cells = gr.cells();
   for (int v = 0; v < kNCons; ++v)
-    for_each_interior_cell(gr, [&](int K, int J, int I, long) {
+    for_each_interior_cell(gr, [&](int K, int J, int I, long cell) {
       const size_t i = size_t(I - gr.gx + gr.ox), j = size_t(J - gr.gy + gr.oy), k = size_t(K - gr.gz);
-      h(v, K, J, I) = u[((size_t(v) * w.nz + k) * w.ny + j) * w.nx + i];
+      h(v, K, J, I) = block ? u[size_t(v * cells + cell)] : u[((size_t(v) * w.nz + k) * w.ny + j) * w.nx + i];
     });
   Kokkos::deep_copy(fields_.U, h);
   t_ = t;

@@ -3,6 +3,7 @@
 add_library(granhydro_io STATIC
   durable_file.cpp
   hdf5_util.cpp
+  hdf5_parallel.cpp
   snapshot.cpp
   xdmf_series.cpp
   checkpoint.cpp
@@ -33,3 +34,9 @@ if(GRANHYDRO_HDF5_STATIC)
 endif()
 target_include_directories(granhydro_io PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(granhydro_io PUBLIC ${GRANHYDRO_HDF5_LINK} PRIVATE granhydro_warnings)
+if(HDF5_IS_PARALLEL)
+  if(NOT TARGET MPI::MPI_C)
+    find_package(MPI REQUIRED COMPONENTS C)
+  endif()
+  target_link_libraries(granhydro_io PUBLIC MPI::MPI_C)  # parallel HDF5's headers include <mpi.h>
+endif()

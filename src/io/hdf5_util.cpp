@@ -304,4 +304,29 @@ std::vector<double> read_dataset(hid_t loc, const std::string& name, const std::
   return data;
 }
 
+std::vector<double> read_dataset_block(hid_t loc, const std::string& name, const std::vector<hsize_t>& offset,
+                                       const std::vector<hsize_t>& count, const std::string& context) {
+  const std::string what = "dataset " + name;
+  Handle dset = open_dataset(loc, name, context);
+  Handle type = checked(H5Dget_type(dset.get()), H5Tclose, context, "H5Dget_type of " + what);
+  if (H5Tget_class(type.get()) != H5T_FLOAT) fail(context, what + " is not floating point");
+  const std::vector<hsize_t> shape = dims_of(dset.get(), name, context);
+  if (offset.size() != shape.size() || count.size() != shape.size()) fail(context, what + ": block of the wrong rank");
+  hsize_t n = 1;
+  for (std::size_t d = 0; d < shape.size(); ++d) {
+    if (offset[d] > shape[d] || count[d] > shape[d] - offset[d]) fail(context, what + ": block outside the dataset");
+    n *= count[d];
+  }
+  std::vector<double> data(static_cast<size_t>(n));
+  if (n == 0) return data;
+  Handle file_space = checked(H5Dget_space(dset.get()), H5Sclose, context, "H5Dget_space of " + what);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(), nullptr), context,
+        "H5Sselect_hyperslab for " + what);
+  Handle mem_space = checked(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose, context,
+                             "H5Screate_simple for " + what);
+  check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, data.data()), context,
+        "H5Dread of a block of " + what);
+  return data;
+}
+
 }  // namespace granhydro::h5

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "granhydro/io/durable_file.hpp"
+#include "granhydro/io/hdf5_parallel.hpp"
 #include "granhydro/io/hdf5_util.hpp"
 
 namespace granhydro {
@@ -90,6 +91,29 @@ void write_snapshot(const std::string& path, const GridShape& grid, const Snapsh
   // No fsync: snapshots are output, not restart state; the rename alone keeps readers from ever
   // seeing a partial file.
   fileutil::replace_file(path, image.bytes.get(), image.size, /*sync=*/false, context);
+}
+
+void write_snapshot_block(const std::string& path, const FileBlock& block, const SnapshotMeta& meta,
+                          const std::vector<HostField>& fields) {
+  const std::string context = snapshot_context(path);
+  validate_block(block, context);
+  GridShape mine = block.whole;
+  mine.nx = block.nx;
+  mine.ny = block.ny;
+  validate_fields(mine, fields, context);
+  const h5::ErrorSilencer silence;
+  const std::string tmp = path + ".tmp";
+  h5::Handle f = h5::create_parallel_file(tmp, block.comm, context);
+  write_meta(f.get(), block.whole, meta, context);
+  h5::Handle group = h5::create_group(f.get(), "fields", context);
+  const h5::Block b{{hsize_t(block.whole.nz), hsize_t(block.whole.ny), hsize_t(block.whole.nx)},
+                    {0, hsize_t(block.oy), hsize_t(block.ox)},
+                    {hsize_t(block.whole.nz), hsize_t(block.ny), hsize_t(block.nx)}};
+  for (const HostField& field : fields) h5::write_dataset_block(group.get(), field.name, b, field.data.data(), context);
+  h5::check(group.close(), context, "H5Gclose of group fields");
+  h5::check(f.close(), context, "H5Fclose (MPI-IO) of " + tmp);  // collective: every block is in the file
+  // no fsync, as write_snapshot; the rename keeps readers from seeing a partial file
+  if (h5::rank_in(block.comm) == 0) fileutil::rename_into_place(tmp, path, context);
 }
 
 std::vector<double> read_snapshot_field(const std::string& path, const std::string& name) {

@@ -8,6 +8,9 @@
 
 #ifdef GRANHYDRO_MPI
 #include <mpi.h>
+#if __has_include(<mpi-ext.h>)
+#include <mpi-ext.h>  // OpenMPI's extensions: MPIX_CUDA_AWARE_SUPPORT, MPIX_Query_cuda_support
+#endif
 #endif
 
 namespace granhydro {
@@ -130,6 +133,35 @@ Communicator Communicator::split(int colour) const {
   return c;
 }
 
+namespace {
+// GRANHYDRO_MPI_DEVICE_BUFFERS=1 or 0 when set; -1 otherwise.
+int device_buffers_override() {
+  const char* v = std::getenv("GRANHYDRO_MPI_DEVICE_BUFFERS");
+  if (v == nullptr || *v == '\0') return -1;
+  return std::string(v) == "0" ? 0 : 1;
+}
+}  // namespace
+
+bool Communicator::accepts_device_memory() {
+  const int forced = device_buffers_override();
+  if (forced >= 0) return forced == 1;
+#if defined(MPIX_CUDA_AWARE_SUPPORT) && MPIX_CUDA_AWARE_SUPPORT
+  return MPIX_Query_cuda_support() == 1;  // built for CUDA, and CUDA found at run time
+#else
+  return false;
+#endif
+}
+
+int Communicator::ranks_on_node() const {
+  if (handle_ < 0) return 1;
+  MPI_Comm node;
+  check(MPI_Comm_split_type(comm_of(handle_), MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node), "Comm_split_type");
+  int n = 1;
+  MPI_Comm_size(node, &n);
+  MPI_Comm_free(&node);
+  return n;
+}
+
 void Communicator::abort(int code) const {
   if (handle_ >= 0 && size_ > 1) MPI_Abort(comm_of(handle_), code);
 }
@@ -164,6 +196,8 @@ void Communicator::exchange_both(const double* to_lower, const double* to_upper,
 }
 void Communicator::barrier() const {}
 Communicator Communicator::split(int) const { return *this; }
+int Communicator::ranks_on_node() const { return 1; }
+bool Communicator::accepts_device_memory() { return false; }
 void Communicator::abort(int) const {}
 MpiSession::MpiSession(int*, char***) {}
 MpiSession::~MpiSession() {}

@@ -243,13 +243,18 @@ std::size_t conserved_offset(const std::string& path, std::size_t index) {
   return static_cast<std::size_t>(offset) + 8 * index;
 }
 
+// Flips one mantissa bit of conserved value 77 in the file.
+void flip_a_data_bit(const std::string& path) {
+  std::vector<char> bytes = granhydro::testing::read_bytes(path);
+  bytes[conserved_offset(path, 77) + 3] ^= 0x10;
+  granhydro::testing::write_bytes(path, bytes);
+}
+
 TEST(Checkpoint, FlippedDataBitIsCaughtByTheFileChecksum) {
   TempDir dir;
   const std::string path = dir.file("ck.h5");
   granhydro::write_checkpoint(path, sample_state());
-  std::vector<char> bytes = granhydro::testing::read_bytes(path);
-  bytes[conserved_offset(path, 77) + 3] ^= 0x10;  // one mantissa bit of conserved value 77
-  granhydro::testing::write_bytes(path, bytes);
+  flip_a_data_bit(path);
   EXPECT_NE(read_error(path).find("file checksum mismatch"), std::string::npos) << read_error(path);
 }
 
@@ -257,9 +262,7 @@ TEST(Checkpoint, FlippedDataBitIsCaughtByTheStateChecksum) {
   TempDir dir;
   const std::string path = dir.file("ck.h5");
   granhydro::write_checkpoint(path, sample_state());
-  std::vector<char> bytes = granhydro::testing::read_bytes(path);
-  bytes[conserved_offset(path, 77) + 3] ^= 0x10;
-  granhydro::testing::write_bytes(path, bytes);
+  flip_a_data_bit(path);
   reseal(path);  // as if the damage had happened before the file was written
   EXPECT_NE(read_error(path).find("state checksum mismatch"), std::string::npos) << read_error(path);
 }
@@ -363,4 +366,92 @@ TEST(Checkpoint, ASnapshotIsNotACheckpoint) {
   granhydro::GridShape g;
   granhydro::write_snapshot(path, g, {}, {{"nu", {0.5}}});
   EXPECT_NE(read_error(path).find("no granhydro checkpoint header"), std::string::npos) << read_error(path);
+}
+
+TEST(Checkpoint, SwappedValuesAreCaughtByTheStateChecksum) {
+  // The format-2 checksum adds up one term per value: each term must depend on where the value
+  // sits, or two values trading places would go unnoticed.
+  TempDir dir;
+  const std::string path = dir.file("ck.h5");
+  granhydro::write_checkpoint(path, sample_state());
+  std::vector<char> bytes = granhydro::testing::read_bytes(path);
+  const std::size_t a = conserved_offset(path, 40), b = conserved_offset(path, 41);
+  for (int k = 0; k < 8; ++k) std::swap(bytes[a + k], bytes[b + k]);
+  granhydro::testing::write_bytes(path, bytes);
+  reseal(path);
+  EXPECT_NE(read_error(path).find("state checksum mismatch"), std::string::npos) << read_error(path);
+}
+
+TEST(Checkpoint, AFormat1CheckpointStillReads) {
+  // Written by granhydro 1b1c4db (format 1: the state checksum streams the values in order) from
+  // a 4 x 1 x 8 shaken layer after 3 steps.
+  const CheckpointState s = granhydro::read_checkpoint(GRANHYDRO_IO_TEST_DATA "/checkpoint_format1.h5");
+  EXPECT_EQ(s.step, 3);
+  EXPECT_EQ(s.grid.nx, 4);
+  EXPECT_EQ(s.grid.nz, 8);
+  ASSERT_EQ(s.conserved.size(), 5u * 8 * 4);
+  EXPECT_TRUE(same_bits(s.time, 0.17070462675647569));
+  EXPECT_TRUE(same_bits(s.conserved[(0 * 8 + 3) * 4 + 2], 0.26620734525468015));
+  EXPECT_TRUE(same_bits(s.conserved[(4 * 8 + 0) * 4 + 0], 0.7631427638079283));
+}
+
+TEST(Checkpoint, BlockWritesNeedAParallelHdf5) {
+  if (granhydro::block_writes_available()) GTEST_SKIP() << "built against a parallel HDF5 (tests/parallel)";
+  TempDir dir;
+  const std::string path = dir.file("ck.h5");
+  granhydro::FileBlock block;
+  const CheckpointState s = sample_state();
+  block.whole = s.grid;
+  block.nx = s.grid.nx;
+  block.ny = s.grid.ny;
+  try {
+    granhydro::write_checkpoint_block(path, block, s);
+    ADD_FAILURE() << "no IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("parallel HDF5"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(granhydro::testing::exists(path));
+}
+
+// --- the two-step read of a decomposed restart (read_checkpoint_meta, then the block), on one rank
+// here (tests/parallel reads blocks on several)
+
+CheckpointState read_in_two_steps(const std::string& path) {
+  CheckpointState s = granhydro::read_checkpoint_meta(path, -1);
+  EXPECT_TRUE(s.conserved.empty());
+  granhydro::FileBlock whole;
+  whole.whole = s.grid;
+  whole.nx = s.grid.nx;
+  whole.ny = s.grid.ny;
+  granhydro::read_checkpoint_block(path, whole, s);
+  return s;
+}
+
+TEST(Checkpoint, ReadInTwoStepsIsTheOneStepRead) {
+  TempDir dir;
+  const std::string path = dir.file("ck.h5");
+  granhydro::write_checkpoint(path, sample_state());
+  expect_identical(read_in_two_steps(path), sample_state());
+  const std::string old = GRANHYDRO_IO_TEST_DATA "/checkpoint_format1.h5";
+  expect_identical(read_in_two_steps(old), granhydro::read_checkpoint(old));
+}
+
+TEST(Checkpoint, ReadInTwoStepsCatchesDamageInEitherStep) {
+  TempDir dir;
+  const std::string path = dir.file("ck.h5");
+  granhydro::write_checkpoint(path, sample_state());
+  flip_a_data_bit(path);
+  try {  // the file's hash, checked before anything is parsed
+    (void)granhydro::read_checkpoint_meta(path, -1);
+    ADD_FAILURE() << "no IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("file checksum mismatch"), std::string::npos) << e.what();
+  }
+  reseal(path);
+  try {  // the state's, once the values are read
+    (void)read_in_two_steps(path);
+    ADD_FAILURE() << "no IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("state checksum mismatch"), std::string::npos) << e.what();
+  }
 }

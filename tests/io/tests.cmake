@@ -7,6 +7,8 @@ granhydro_add_host_tests(io_tests unit 120 granhydro_io
   io/test_durable_file.cpp
 )
 target_include_directories(io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
+# checkpoint_format1.h5: a checkpoint of the previous format, which this build must still read
+target_compile_definitions(io_tests PRIVATE GRANHYDRO_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 
 # Writes snapshots with analytic fields for the Python checks below.
 add_executable(write_sample_snapshot io/write_sample_snapshot.cpp)

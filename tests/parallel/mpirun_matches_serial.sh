@@ -5,7 +5,8 @@
 #   2. a checkpoint written on 4 ranks restarts on 2 and ends byte-equal to the uninterrupted run;
 #   3. a rank killed (SIGKILL) mid-run leaves the last checkpoint intact: it restarts on 1 rank;
 #   4. --ranks-x that does not fit is refused (exit 2) before anything is written;
-#   5. the sweep (one rank so far) is refused on two.
+#   5. the sweep (one rank so far) is refused on two;
+#   6. the wall-time limit and SIGTERM stop every rank with a checkpoint that restarts.
 # usage: mpirun_matches_serial.sh GRANHYDRO MPIEXEC
 set -u
 exe=$1 mpiexec=$2
@@ -104,6 +105,23 @@ grep -q "cannot decompose" "$work/bad.log" || fail "--ranks-x 4 on 2 ranks: no m
 mpi 2 "$exe" sweep "$work/c.toml" --set output.dir=\""$work/sweep"\" > "$work/sweep.log" 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "sweep on 2 ranks: rc $rc, not 2"
 [ ! -e "$work/sweep" ] || fail "sweep on 2 ranks wrote its folder"
+
+# 6. signals and the wall-time limit under mpirun: every rank stops at the same step, writes its
+#    part of the checkpoint and exits as the serial program does (4: wall limit, 143: SIGTERM)
+mpi 2 "$exe" run "$work/c.toml" --quiet --set run.cycles=50 --set output.wall_limit_s=3 \
+  --set output.dir=\""$work/walled"\" > "$work/w.log" 2>&1; rc=$?
+[ $rc -eq 4 ] || fail "wall limit on 2 ranks: rc $rc, not 4: $(tail -3 "$work/w.log")"
+mpi 2 "$exe" run --restart "$work/walled/checkpoint.h5" --quiet --set run.max_steps=1 > "$work/w2.log" 2>&1 \
+  || fail "the wall-limit checkpoint does not restart on 2 ranks: $(tail -3 "$work/w2.log")"
+mpi 2 "$exe" run "$work/c.toml" --quiet --set run.cycles=50 --set output.dir=\""$work/termed"\" > "$work/t.log" 2>&1 &
+job=$!
+for _ in $(seq 1 600); do [ -f "$work/termed/history.csv" ] && break; sleep 0.1; done
+sleep 2
+kill -TERM $job
+wait $job; rc=$?
+[ $rc -eq 143 ] || fail "SIGTERM to mpirun: rc $rc, not 143: $(tail -3 "$work/t.log")"
+mpi 2 "$exe" run --restart "$work/termed/checkpoint.h5" --quiet --set run.max_steps=1 > "$work/t2.log" 2>&1 \
+  || fail "the SIGTERM checkpoint does not restart on 2 ranks: $(tail -3 "$work/t2.log")"
 
 echo "$fails failed"
 [ $fails -eq 0 ]

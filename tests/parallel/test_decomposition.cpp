@@ -17,6 +17,7 @@
 #include "granhydro/diagnostics/snapshot_fields.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/io/checkpoint.hpp"
+#include "granhydro/io/snapshot.hpp"
 #include "granhydro/parallel/communicator.hpp"
 #include "granhydro/parallel/decomposition.hpp"
 
@@ -246,35 +247,51 @@ TEST(Decomposed, FullyPeriodicGasIsBitwiseTheSerialRun) {
   expect_decomposition_independent(c, 3.0, false);
 }
 
+// The serial run to t1 and then to t2 (the checkpoint's time is landed on, as by the runs that
+// restart from it), on rank 0, shared with every rank.
+std::vector<double> serial_through(const SimConfig& c, double t1, double t2, const Communicator& world) {
+  std::vector<double> ref;
+  Simulation serial(c);
+  if (world.root()) {
+    serial.advance_to(t1);
+    serial.advance_to(t2);
+    ref = serial.conserved();
+  }
+  return world.all_gather(ref);
+}
+
+FileBlock file_block_of(const Simulation& sim, const Communicator& comm) {
+  return file_block(sim.fields().grid, sim.whole_grid(), comm.fortran_handle());
+}
+
+CheckpointState checkpoint_of(const Simulation& sim, bool by_blocks) {
+  CheckpointState s;
+  s.grid = grid_shape(sim.whole_grid());
+  s.conserved = by_blocks ? sim.conserved_block() : sim.conserved();
+  s.time = sim.time();
+  s.step = sim.steps();
+  s.dt = sim.last_dt();
+  s.config = "test";
+  return s;
+}
+
+// The first ceil(N/2) ranks (the others stand by), as a communicator of their own.
+int half(const Communicator& world) { return (world.size() + 1) / 2; }
+
 // A checkpoint written from the decomposed run (gathered; rank 0 writes the file) restarts on
 // half the ranks (rounded up; the others stand by) and on one, and continues bit for bit.
 TEST(Decomposed, ACheckpointWrittenOnNRanksRestartsOnFewerBitForBit) {
   const Communicator world = Communicator::world();
   const SimConfig c = shaken(12, 8, 40, 3.0);
   const double period = Plate::from(c.drive).period(), t1 = 0.6 * period, t2 = 1.1 * period;
-  std::vector<double> ref;
-  {
-    Simulation serial(c);
-    if (world.root()) {
-      serial.advance_to(t1);  // the checkpoint's time is landed on, by both
-      serial.advance_to(t2);
-      ref = serial.conserved();
-    }
-    ref = world.all_gather(ref);
-  }
+  const std::vector<double> ref = serial_through(c, t1, t2, world);
 
   const std::string dir = (std::filesystem::temp_directory_path() / "granhydro_mpi_restart").string();
   const std::string path = dir + "/checkpoint.h5";
   {
     Simulation sim(c, Decomposition::choose(world.size(), world.rank(), c.grid.nx, c.grid.ny), world);
     sim.advance_to(t1);
-    CheckpointState s;
-    s.grid = grid_shape(sim.whole_grid());
-    s.conserved = sim.conserved();
-    s.time = sim.time();
-    s.step = sim.steps();
-    s.dt = sim.last_dt();
-    s.config = "test";
+    const CheckpointState s = checkpoint_of(sim, false);
     if (world.root()) {
       std::filesystem::create_directories(dir);
       write_checkpoint(path, s);
@@ -282,7 +299,7 @@ TEST(Decomposed, ACheckpointWrittenOnNRanksRestartsOnFewerBitForBit) {
     world.barrier();
   }
   const CheckpointState s = read_checkpoint(path);
-  const int m = (world.size() + 1) / 2;
+  const int m = half(world);
   const Communicator part = world.split(world.rank() < m ? 0 : 1);
   if (world.rank() < m) {
     Simulation sim(c, Decomposition::choose(m, part.rank(), c.grid.nx, c.grid.ny), part);
@@ -295,6 +312,103 @@ TEST(Decomposed, ACheckpointWrittenOnNRanksRestartsOnFewerBitForBit) {
     one.restore(s.conserved, s.time, s.step, s.dt, Counters());
     one.advance_to(t2);
     EXPECT_TRUE(bitwise_equal(one.conserved(), ref)) << world.size() << " ranks -> 1";
+  }
+  world.barrier();
+  if (world.root()) std::filesystem::remove_all(dir);
+}
+
+// The same through parallel HDF5 both ways: written by every rank (each its block), read back by
+// blocks on half the ranks (no rank holding the whole state), and the run continues bit for bit.
+TEST(Decomposed, ACheckpointWrittenByBlocksRestartsByBlocksOnFewerRanksBitForBit) {
+  if (!block_writes_available()) GTEST_SKIP() << "this build's HDF5 is serial: output is gathered onto rank 0";
+  const Communicator world = Communicator::world();
+  const SimConfig c = shaken(12, 8, 40, 3.0);
+  const double period = Plate::from(c.drive).period(), t1 = 0.6 * period, t2 = 1.1 * period;
+  const std::vector<double> ref = serial_through(c, t1, t2, world);
+
+  const std::string dir = (std::filesystem::temp_directory_path() / "granhydro_mpi_restart_blocks").string();
+  const std::string path = dir + "/checkpoint.h5";
+  if (world.root()) std::filesystem::create_directories(dir);
+  world.barrier();
+  {
+    Simulation sim(c, Decomposition::choose(world.size(), world.rank(), c.grid.nx, c.grid.ny), world);
+    sim.advance_to(t1);
+    write_checkpoint_block(path, file_block_of(sim, world), checkpoint_of(sim, true));
+  }
+  const int m = half(world);
+  const Communicator part = world.split(world.rank() < m ? 0 : 1);
+  if (world.rank() < m) {
+    try {  // the reads throw on every rank of `part` or on none; none may skip the barrier below
+      Simulation sim(c, Decomposition::choose(m, part.rank(), c.grid.nx, c.grid.ny), part);
+      CheckpointState s = read_checkpoint_meta(path, part.fortran_handle());
+      EXPECT_TRUE(s.conserved.empty());
+      read_checkpoint_block(path, file_block_of(sim, part), s);
+      EXPECT_EQ(s.conserved.size(), size_t(kNCons) * sim.fields().grid.cells());
+      sim.restore(s.conserved, s.time, s.step, s.dt, Counters());
+      sim.advance_to(t2);
+      EXPECT_TRUE(bitwise_equal(sim.conserved(), ref)) << world.size() << " ranks -> " << m << ", by blocks";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what() << " (" << world.size() << " ranks -> " << m << ")";
+    }
+  }
+  world.barrier();
+  if (world.root()) std::filesystem::remove_all(dir);
+}
+
+// Written by every rank together (parallel HDF5, each rank its block), a checkpoint and a snapshot
+// read back as the ones rank 0 writes from the gathered fields: every value, bit for bit, and the
+// checkpoint's state checksum (which read_checkpoint verifies) independent of the layout.
+TEST(Decomposed, CheckpointAndSnapshotWrittenByBlocksReadBackAsTheGatheredOnes) {
+  if (!block_writes_available()) GTEST_SKIP() << "this build's HDF5 is serial: output is gathered onto rank 0";
+  const Communicator world = Communicator::world();
+  const SimConfig c = shaken(12, 8, 40, 3.0);
+  Simulation sim(c, Decomposition::choose(world.size(), world.rank(), c.grid.nx, c.grid.ny), world);
+  sim.advance_to(0.3 * Plate::from(c.drive).period());
+  const FileBlock block = file_block_of(sim, world);
+
+  const std::string dir = (std::filesystem::temp_directory_path() / "granhydro_mpi_blocks").string();
+  if (world.root()) std::filesystem::create_directories(dir);
+  world.barrier();
+  CheckpointState s;
+  s.grid = block.whole;
+  s.time = sim.time();
+  s.step = sim.steps();
+  s.dt = sim.last_dt();
+  s.scalars = {{"mass_added", 1.5e-7}, {"snapshot_index", 3.0}};
+  s.config = "[grid]\nnx = 12\n";
+  s.version = "test";
+  s.conserved = sim.conserved_block();
+  write_checkpoint_block(dir + "/blocks.h5", block, s);
+  s.conserved = sim.conserved(true);
+  if (world.root()) write_checkpoint(dir + "/gathered.h5", s);
+
+  SnapshotMeta meta;
+  meta.time = sim.time();
+  meta.step = sim.steps();
+  meta.config = s.config;
+  std::vector<HostField> fields = snapshot_fields(sim.fields(), c.granular);
+  write_snapshot_block(dir + "/snap_blocks.h5", block, meta, fields);
+  for (HostField& f : fields) f.data = sim.whole_interior(f.data, 1, true);
+  if (world.root()) write_snapshot(dir + "/snap_gathered.h5", block.whole, meta, fields);
+  world.barrier();
+
+  // Rank 0 reads; an exception must not keep it from the barrier the others wait at.
+  if (world.root()) {
+    try {
+      const CheckpointState a = read_checkpoint(dir + "/blocks.h5"), b = read_checkpoint(dir + "/gathered.h5");
+      EXPECT_TRUE(bitwise_equal(a.conserved, b.conserved)) << world.size() << " ranks";
+      EXPECT_EQ(a.step, b.step);
+      EXPECT_EQ(a.scalars, b.scalars);
+      EXPECT_EQ(a.config, b.config);
+      for (const HostField& f : fields) {
+        EXPECT_TRUE(bitwise_equal(read_snapshot_field(dir + "/snap_blocks.h5", f.name),
+                                  read_snapshot_field(dir + "/snap_gathered.h5", f.name)))
+            << f.name << ", " << world.size() << " ranks";
+      }
+      EXPECT_FALSE(std::filesystem::exists(dir + "/blocks.h5.tmp"));
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what() << " (" << world.size() << " ranks)";
+    }
   }
   world.barrier();
   if (world.root()) std::filesystem::remove_all(dir);

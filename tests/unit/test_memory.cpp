@@ -93,3 +93,34 @@ TEST(Memory, AvailableMemoryIsMeasured) {
   EXPECT_GT(a.bytes, 0.0) << a.source;  // Linux: MemAvailable
   EXPECT_FALSE(a.source.empty());
 }
+
+TEST(Memory, ADecomposedRunNeedsItsBlockTimesTheRanksOfItsNode) {
+  // 400 x 400 x 64 on 4 x 4 ranks: blocks of 100 x 100. Written by blocks (parallel HDF5) a rank
+  // holds a sixteenth of the grid and a bit (ghosts); gathered, rank 0 also holds whole outputs.
+  const SimConfig c = grid_config(400, 400, 64);
+  const double whole = estimate_memory(c, true).total;
+  RankShare blocks;
+  blocks.nx = blocks.ny = 100;
+  blocks.whole_outputs = false;
+  const double one = estimate_memory(c, true, blocks).total;
+  EXPECT_LT(one, whole / 12);
+  EXPECT_GT(one, whole / 16);
+  RankShare gathered = blocks;
+  gathered.whole_outputs = true;
+  EXPECT_GT(estimate_memory(c, true, gathered).host, estimate_memory(c, true).host * 0.9);
+  {
+    // room for one rank's block but not the whole grid: one rank on each node fits
+    const AvailableOverride avail(std::to_string(one * 1.5).c_str());
+    EXPECT_THROW(check_memory(c, true), ConfigError);
+    EXPECT_NO_THROW(check_memory(c, true, blocks));
+    blocks.ranks_on_node = 2;  // two ranks on this node do not
+    std::string msg;
+    try {
+      check_memory(c, true, blocks);
+    } catch (const ConfigError& e) {
+      msg = e.what();
+    }
+    EXPECT_NE(msg.find("for each of the 2 ranks on this node"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("or fewer ranks on a node"), std::string::npos) << msg;
+  }
+}

@@ -18,4 +18,8 @@ const std::vector<std::string>& snapshot_field_names();
 
 GridShape grid_shape(const Grid& g);
 
+// A rank's block (Grid::block) of the whole grid, as the files written by every rank take it;
+// comm: Communicator::fortran_handle() of the writing ranks.
+FileBlock file_block(const Grid& block, const Grid& whole, int comm);
+
 }  // namespace granhydro

@@ -22,9 +22,12 @@ struct CampaignOptions {
   // --restart <its checkpoint>` (a sweep names its own command instead).
   std::string resume_hint;
   // The ranks of an MPI run (mpirun -n N): the horizontal plane is cut into ranks_x x ranks_y
-  // blocks (0: chosen, parallel/decomposition.hpp). Rank 0 writes every file and line; the
-  // others step their blocks beside it. One rank (no MPI): ignored.
+  // blocks (0: chosen, parallel/decomposition.hpp). Rank 0 writes the text files and lines; the
+  // HDF5 files are written by every rank (parallel HDF5) or by rank 0. One rank: ignored.
   int ranks_x = 0, ranks_y = 0;
+  // Where `restart` was read from: one read without its conserved values (read_checkpoint_meta,
+  // a decomposed run with parallel HDF5) gives each rank its own block from this file.
+  std::string restart_path;
 };
 
 enum class CampaignEnd { finished, wall_limit, stop_request };

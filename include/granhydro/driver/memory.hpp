@@ -13,7 +13,17 @@ struct MemoryEstimate {
   double total = 0;   // what must fit in host memory: host, plus fields on host backends (OpenMP, Serial)
 };
 
-MemoryEstimate estimate_memory(const SimConfig& c, bool restart = false);
+// One rank's part of a decomposed run (the defaults: one rank, the whole grid).
+struct RankShare {
+  int nx = 0, ny = 0;         // the layout's largest block (0: the whole grid)
+  bool whole_outputs = true;  // output gathered onto rank 0 and the whole checkpoint read by every
+                              // rank (a serial HDF5); false: each rank writes and reads its block
+  int ranks_on_node = 1;      // ranks sharing this node's memory
+};
+
+// For one rank; with several ranks on a node, what the node must hold is ranks_on_node times it
+// (an upper bound where only rank 0 gathers the outputs).
+MemoryEstimate estimate_memory(const SimConfig& c, bool restart = false, const RankShare& share = {});
 
 struct AvailableMemory {
   double bytes = -1;   // < 0: unknown (nothing is refused then)
@@ -29,7 +39,8 @@ AvailableMemory available_memory();
 std::string memory_text(double bytes);
 
 // Throws ConfigError when the grid overflows the kernels' index types or the estimate exceeds the
-// available memory; the message gives both numbers. `restart`: the checkpoint's state is held too.
-void check_memory(const SimConfig& c, bool restart = false);
+// available memory (this node's, for all of its ranks); the message gives both numbers.
+// `restart`: the checkpoint's state is held too.
+void check_memory(const SimConfig& c, bool restart = false, const RankShare& share = {});
 
 }  // namespace granhydro

@@ -100,10 +100,12 @@ class Simulation {
   // The whole grid's interior (gathered from every rank of a decomposed run, on every rank):
   // One primitive variable (Prim index), nz*ny*nx values, i fastest.
   std::vector<double> primitive(int var);
-  // The conserved state, ((v*nz + k)*ny + j)*nx + i; and its inverse (restart; each rank takes
-  // its block of the whole state).
+  // The conserved state, ((v*nz + k)*ny + j)*nx + i; and its inverse, restore (restart; from the
+  // whole state, each rank taking its block, or from this rank's block alone).
   // root_only: on rank 0 alone (the others get an empty array), for what rank 0 writes.
   std::vector<double> conserved(bool root_only = false) const;
+  // This rank's block of it (nvar x its cells, i fastest): what a rank writes by blocks.
+  std::vector<double> conserved_block() const;
   // An interior array of this rank's block (nvar x its cells, i fastest) as the whole grid's,
   // gathered from every rank (collective; on rank 0 alone with root_only); the array itself with
   // one rank.

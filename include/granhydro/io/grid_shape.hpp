@@ -23,4 +23,27 @@ inline void validate_grid(const GridShape& grid, const std::string& context) {
   }
 }
 
+// One rank's block of a grid that several ranks write into one file together (io/hdf5_parallel):
+// the whole grid, where the block starts in it and its extent (z is never cut), and the writing
+// ranks (MPI_Comm_c2f of their communicator).
+struct FileBlock {
+  GridShape whole;
+  int ox = 0, oy = 0;
+  int nx = 1, ny = 1;
+  int comm = -1;
+};
+
+// Whether this build can write files by blocks (write_snapshot_block, write_checkpoint_block):
+// built against a parallel HDF5. Otherwise a decomposed run gathers its output onto one rank.
+bool block_writes_available();
+
+inline void validate_block(const FileBlock& b, const std::string& context) {
+  validate_grid(b.whole, context);
+  if (b.ox < 0 || b.oy < 0 || b.nx < 0 || b.ny < 0 || b.ox + b.nx > b.whole.nx || b.oy + b.ny > b.whole.ny) {
+    throw IoError(context + ": block at (" + std::to_string(b.ox) + ", " + std::to_string(b.oy) + ") of " +
+                  std::to_string(b.nx) + " x " + std::to_string(b.ny) + " cells is not inside the " +
+                  std::to_string(b.whole.nx) + " x " + std::to_string(b.whole.ny) + " grid");
+  }
+}
+
 }  // namespace granhydro

@@ -109,6 +109,11 @@ void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& context);
 // Bytes allocated in the file for the dataset's data (0 if never written).
 hsize_t dataset_storage_bytes(hid_t loc, const std::string& name, const std::string& context);
+// One block of a dataset: count values from offset in each dimension (C order), an independent
+// read (no MPI), so each rank of a decomposed run can read its own part of a file.
+std::vector<double> read_dataset_block(hid_t loc, const std::string& name, const std::vector<hsize_t>& offset,
+                                       const std::vector<hsize_t>& count, const std::string& context);
+
 // Reads the whole dataset; dims (if given) receives its shape.
 std::vector<double> read_dataset(hid_t loc, const std::string& name, const std::string& context,
                                  std::vector<hsize_t>* dims = nullptr);

@@ -33,6 +33,12 @@ struct SnapshotMeta {
 void write_snapshot(const std::string& path, const GridShape& grid, const SnapshotMeta& meta,
                     const std::vector<HostField>& fields);
 
+// The same file written by every rank of block.comm together (parallel HDF5; collective): each
+// field holds this rank's block (nz, block.ny, block.nx); meta is the same on every rank. Throws
+// IoError (and, in a build without parallel HDF5, always).
+void write_snapshot_block(const std::string& path, const FileBlock& block, const SnapshotMeta& meta,
+                          const std::vector<HostField>& fields);
+
 // Read a field of a snapshot back (for tests and tools). Throws IoError.
 std::vector<double> read_snapshot_field(const std::string& path, const std::string& name);
 

@@ -18,6 +18,8 @@ class Communicator {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool root() const { return rank_ == 0; }
+  // MPI_Comm_c2f of the communicator, for libraries that take one (parallel HDF5); -1 without MPI.
+  int fortran_handle() const { return handle_; }
 
   // In place, over every rank; the result is the same on all of them.
   void sum(double* v, int n) const;
@@ -45,6 +47,13 @@ class Communicator {
   void exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper, long n,
                      int lower, int upper, int tag) const;
   void barrier() const;
+  // Whether the MPI library takes device (GPU) memory in its calls: a CUDA-aware OpenMPI (asked
+  // with MPIX_Query_cuda_support), or as the environment says (GRANHYDRO_MPI_DEVICE_BUFFERS=1 or
+  // 0 overrides the detection). False without MPI.
+  static bool accepts_device_memory();
+  // How many ranks of this communicator share this rank's node (its memory); collective. 1
+  // without MPI.
+  int ranks_on_node() const;
   // The ranks with the same `colour`, in rank order, as a communicator of their own (MPI_Comm_split;
   // collective over this one). Without MPI: this rank alone.
   Communicator split(int colour) const;
