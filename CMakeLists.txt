@@ -80,7 +80,10 @@ if(GRANHYDRO_MPI)
   message(STATUS "granhydro: MPI ${MPI_CXX_VERSION} (${MPI_CXX_LIBRARY_VERSION_STRING})")
   # A parallel HDF5 (Debian: libhdf5-openmpi-dev) lets the ranks write each snapshot and checkpoint
   # together (io/hdf5_parallel.hpp); with a serial one they gather onto rank 0, which writes.
-  set(HDF5_PREFER_PARALLEL TRUE)
+  # -DHDF5_PREFER_PARALLEL=OFF keeps the serial one.
+  if(NOT DEFINED HDF5_PREFER_PARALLEL)
+    set(HDF5_PREFER_PARALLEL TRUE)
+  endif()
 endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(GRANHYDRO_MPI)
@@ -88,7 +91,7 @@ if(GRANHYDRO_MPI)
     message(STATUS "granhydro: parallel HDF5: snapshots and checkpoints written by every rank (MPI-IO)")
   else()
     message(STATUS "granhydro: serial HDF5: a decomposed run gathers its output onto rank 0 "
-                   "(install libhdf5-openmpi-dev for collective writes)")
+                   "(a parallel HDF5, libhdf5-openmpi-dev, gives collective writes)")
   endif()
 endif()
 find_package(CLI11 REQUIRED)
