@@ -41,11 +41,12 @@ double file_number(const char* path) {
   return -1;
 }
 
-void take_smaller(AvailableMemory& a, double bytes, const char* source) {
+void take_smaller(AvailableMemory& a, double bytes, const char* source, bool per_process = false) {
   if (bytes < 0) return;
   if (a.bytes < 0 || bytes < a.bytes) {
     a.bytes = bytes;
     a.source = source;
+    a.per_process = per_process;
   }
 }
 
@@ -78,7 +79,7 @@ MemoryEstimate estimate_memory(const SimConfig& c, bool restart, const RankShare
   return m;
 }
 
-AvailableMemory available_memory() {
+AvailableMemory available_memory(bool node_only) {
   AvailableMemory a;
   if (const char* env = std::getenv("GRANHYDRO_MEMORY_AVAILABLE")) {
     char* end = nullptr;
@@ -99,9 +100,9 @@ AvailableMemory available_memory() {
   const double cg_max = file_number("/sys/fs/cgroup/memory.max"), cg_cur = file_number("/sys/fs/cgroup/memory.current");
   if (cg_max >= 0 && cg_cur >= 0) take_smaller(a, std::fmax(cg_max - cg_cur, 0.0), "the cgroup's memory.max");
   struct rlimit rl {};
-  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {
+  if (!node_only && getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {
     const double used = proc_value("/proc/self/status", "VmSize:", 1024.0);
-    take_smaller(a, std::fmax(double(rl.rlim_cur) - std::fmax(used, 0.0), 0.0), "RLIMIT_AS (ulimit -v)");
+    take_smaller(a, std::fmax(double(rl.rlim_cur) - std::fmax(used, 0.0), 0.0), "RLIMIT_AS (ulimit -v)", true);
   }
   return a;
 }
@@ -125,14 +126,23 @@ void check_memory(const SimConfig& c, bool restart, const RankShare& share) {
   std::snprintf(shape, sizeof shape, "grid %d x %d x %d (%.4g cells)", gc.nx, gc.ny, gc.nz,
                 double(gc.nx) * double(gc.ny) * double(gc.nz));
   const MemoryEstimate m = estimate_memory(c, restart, share);
-  const AvailableMemory a = available_memory();
-  const int n = std::max(share.ranks_on_node, 1);
-  const std::string per = n > 1 ? " for each of the " + std::to_string(n) + " ranks on this node" : "";
-  if (a.bytes >= 0 && n * m.total > a.bytes)
+  // This process's own limit holds its share; the node's memory, the shares of all its ranks.
+  const auto refuse_above = [&](const AvailableMemory& a, int n) {
+    if (a.bytes < 0 || n * m.total <= a.bytes) return;
+    const std::string per = n > 1 ? " for each of the " + std::to_string(n) + " ranks on this node" : "";
     throw ConfigError(std::string(shape) + " needs about " + memory_text(n * m.total) + " of memory (solver arrays " +
                       memory_text(m.fields) + ", output buffers " + memory_text(m.host) + per + "), but only " +
                       memory_text(a.bytes) + " is available (" + a.source + "); use fewer cells (grid.nx, grid.ny, " +
                       "grid.nz)" + (n > 1 ? " or fewer ranks on a node" : ""));
+  };
+  const AvailableMemory a = available_memory();
+  const int n = std::max(share.ranks_on_node, 1);
+  if (a.per_process) {
+    refuse_above(a, 1);
+    refuse_above(available_memory(/*node_only=*/true), n);
+  } else {
+    refuse_above(a, n);
+  }
   // The host kernels walk (k, j) rows with an int index (the flat device loops use a long one).
   const long long rows = (long long)g.NY() * (long long)g.NZ();
   if (rows > INT_MAX)

@@ -77,21 +77,25 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
       KernelTimes::Scope sc(times_, "viscous_flux");
       viscous_flux(fields_, d, fp);
     }
+    WallForces f;  // this rank's, from this stage's fluxes (the stage below leaves them as they are)
     if (walls) {
       KernelTimes::Scope sc(times_, "diagnostics");
-      double w[2];
-      wall_forces_over_ranks(w);
-      plate_sum.add(j, w[0]);
-      ceiling_sum.add(j, w[1]);
+      f = wall_forces(fields_);
     }
     Rkl2StageReport r;
     {
       KernelTimes::Scope sc(times_, "rkl2_stage");
       r = rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor);
     }
-    double counts[3] = {r.inadmissible, r.T_floor_cells, r.energy_added};
-    comm_.sum(counts, 3);  // every rank retakes the step together
-    r = Rkl2StageReport{counts[0], counts[1], counts[2]};
+    // One reduction a stage for both: the stage's counts (every rank retakes the step together)
+    // and the wall forces.
+    double sums[5] = {r.inadmissible, r.T_floor_cells, r.energy_added, f.plate, f.ceiling};
+    comm_.sum(sums, walls ? 5 : 3);
+    r = Rkl2StageReport{sums[0], sums[1], sums[2]};
+    if (walls) {
+      plate_sum.add(j, sums[3]);
+      ceiling_sum.add(j, sums[4]);
+    }
     if (r.inadmissible > 0) return false;
     rkl2_rotate(fields_);
     // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.

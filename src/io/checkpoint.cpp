@@ -358,7 +358,7 @@ void read_root_attributes(hid_t root, CheckpointState& s, const std::string& con
   if (format != kCheckpointFormat) h5::fail(context, "format is '" + format + "', not a granhydro checkpoint");
   const std::int64_t version = h5::read_attr_int64(root, "format_version", context);
   if (version != kCheckpointFormatVersion && version != 1) {
-    h5::fail(context, "unknown format_version " + std::to_string(version) + " (this build reads " +
+    h5::fail(context, "unknown format_version " + std::to_string(version) + " (this build reads 1 to " +
                           std::to_string(kCheckpointFormatVersion) + ")");
   }
   s.nvar = read_count(root, "nvar", context);
@@ -425,13 +425,20 @@ CheckpointState read_checkpoint_file(const std::string& path, const std::string&
   return s;
 }
 
-// This rank's block of /conserved into s.conserved, the state checksum verified over the whole
-// array (the ranks' digests summed; collective). Format 1 (a streamed checksum) is read whole and
-// cut.
-void read_block_of_file(const std::string& path, const FileBlock& block, CheckpointState& s,
-                        const std::string& context) {
+// This rank's block of /conserved into s.conserved, and what verifying the state checksum over
+// the whole array needs: the stored checksum and this block's digest (no collective call here, so
+// that a rank failing on its own cannot leave the others in one). Format 1 (a streamed checksum)
+// is read whole, verified, and cut.
+struct BlockRead {
+  bool verified = false;  // format 1: checked whole already
+  std::uint64_t stored = 0, digest = 0;
+};
+
+BlockRead read_block_of_file(const std::string& path, const FileBlock& block, CheckpointState& s,
+                             const std::string& context) {
   h5::Handle f = h5::open_file_readonly(path, context);
-  const std::uint64_t stored = h5::read_attr_uint64(f.get(), "checksum", context);
+  BlockRead r;
+  r.stored = h5::read_attr_uint64(f.get(), "checksum", context);
   if (h5::read_attr_int64(f.get(), "format_version", context) == 1) {
     s = read_checkpoint_file(path, context);
     std::vector<double> mine;
@@ -443,14 +450,14 @@ void read_block_of_file(const std::string& path, const FileBlock& block, Checkpo
           mine.insert(mine.end(), s.conserved.begin() + row, s.conserved.begin() + row + block.nx);
         }
     s.conserved = std::move(mine);
-    return;
+    r.verified = true;
+    return r;
   }
   s.conserved =
       h5::read_dataset_block(f.get(), "conserved", {0, 0, hsize_t(block.oy), hsize_t(block.ox)},
                              {hsize_t(s.nvar), hsize_t(s.grid.nz), hsize_t(block.ny), hsize_t(block.nx)}, context);
-  const std::uint64_t digest = h5::sum_over_ranks(
-      conserved_digest(s.conserved.data(), s.nvar, s.grid, block.ox, block.oy, block.nx, block.ny), block.comm);
-  if (stored != state_checksum(s, digest)) h5::fail(context, "state checksum mismatch");
+  r.digest = conserved_digest(s.conserved.data(), s.nvar, s.grid, block.ox, block.oy, block.nx, block.ny);
+  return r;
 }
 
 // Every rank of comm learns whether any failed (`why` non-empty) and throws if one did, with its
@@ -489,9 +496,16 @@ void write_checkpoint_block(const std::string& path, const FileBlock& block, con
     h5::write_dataset_block(loc, "conserved", b, s.conserved.data(), context);
   };
   const std::string tmp = path + ".tmp";
-  h5::Handle f = h5::create_parallel_file(tmp, block.comm, context, kHeaderBytes);
-  write_members(f.get(), s, state_checksum(s, digest), by_blocks, context);
-  h5::check(f.close(), context, "H5Fclose (MPI-IO) of " + tmp);  // collective: every block is in the file
+  {
+    const h5::AbortRanksOnError collective(block.comm);
+    h5::Handle f = h5::create_parallel_file(tmp, block.comm, context, kHeaderBytes);
+    write_members(f.get(), s, state_checksum(s, digest), by_blocks, context);
+    // MPI_File_sync on every rank: their blocks are on the storage, not in their caches, before
+    // rank 0 reads the file back to hash it
+    h5::check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), context, "H5Fflush (MPI-IO) of " + tmp);
+    h5::check(f.close(), context, "H5Fclose (MPI-IO) of " + tmp);
+    h5::barrier(block.comm);
+  }
   if (h5::rank_in(block.comm) != 0) return;
   seal_file(tmp, context);
   fileutil::rename_into_place(tmp, path, context);
@@ -533,13 +547,18 @@ void read_checkpoint_block(const std::string& path, const FileBlock& block, Chec
   if (block.whole.nx != s.grid.nx || block.whole.ny != s.grid.ny || block.whole.nz != s.grid.nz)
     throw IoError(context + ": the block's whole grid is not the checkpoint's");
   std::string why;
+  BlockRead r;
   try {
     const h5::ErrorSilencer silence;
-    read_block_of_file(path, block, s, context);
+    r = read_block_of_file(path, block, s, context);
   } catch (const IoError& e) {
     why = e.what();
   }
   agree(why, block.comm, context);
+  if (r.verified) return;
+  // the same sum, so the same verdict, on every rank
+  if (r.stored != state_checksum(s, h5::sum_over_ranks(r.digest, block.comm)))
+    throw IoError(context + ": state checksum mismatch");
 }
 
 CheckpointState read_checkpoint(const std::string& path) {

@@ -2,6 +2,9 @@
 // H5_HAVE_PARALLEL and includes <mpi.h>; a serial HDF5 compiles the stubs at the end.
 #include "granhydro/io/hdf5_parallel.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace granhydro {
 bool block_writes_available() { return h5::parallel_available(); }
 }  // namespace granhydro
@@ -11,6 +14,23 @@ namespace granhydro::h5 {
 #ifdef H5_HAVE_PARALLEL
 
 bool parallel_available() { return true; }
+
+namespace {
+[[noreturn]] void abort_ranks(const std::string& message, int comm) {
+  std::fprintf(stderr, "granhydro: error: %s\n  (in a file written by every rank together: ending them all)\n",
+               message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(comm < 0 ? MPI_COMM_WORLD : MPI_Comm_f2c(comm), 1);
+  std::abort();  // MPI_Abort does not return
+}
+}  // namespace
+
+AbortRanksOnError::AbortRanksOnError(int comm) { set_failure_hook(&abort_ranks, comm); }
+AbortRanksOnError::~AbortRanksOnError() { set_failure_hook(nullptr, -1); }
+
+void barrier(int comm) {
+  if (comm >= 0) MPI_Barrier(MPI_Comm_f2c(comm));
+}
 
 Handle create_parallel_file(const std::string& file, int comm, const std::string& context, hsize_t userblock) {
   const MPI_Comm c = MPI_Comm_f2c(comm);
@@ -83,6 +103,9 @@ namespace {
 }  // namespace
 
 bool parallel_available() { return false; }
+AbortRanksOnError::AbortRanksOnError(int) {}
+AbortRanksOnError::~AbortRanksOnError() {}
+void barrier(int) {}
 Handle create_parallel_file(const std::string&, int, const std::string& context, hsize_t) { not_built(context); }
 void write_dataset_block(hid_t, const std::string&, const Block&, const double*, const std::string& context) {
   not_built(context);

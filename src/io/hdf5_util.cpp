@@ -67,7 +67,21 @@ std::string last_error_message() {
   return msg;
 }
 
-void fail(const std::string& context, const std::string& what) { throw IoError(context + ": " + what); }
+namespace {
+thread_local FailureHook g_failure_hook = nullptr;
+thread_local int g_failure_comm = -1;
+}  // namespace
+
+void set_failure_hook(FailureHook hook, int comm) {
+  g_failure_hook = hook;
+  g_failure_comm = comm;
+}
+
+void fail(const std::string& context, const std::string& what) {
+  const std::string message = context + ": " + what;
+  if (g_failure_hook != nullptr) g_failure_hook(message, g_failure_comm);
+  throw IoError(message);
+}
 
 void check(herr_t status, const std::string& context, const std::string& what) {
   if (status >= 0) return;

@@ -103,15 +103,20 @@ void write_snapshot_block(const std::string& path, const FileBlock& block, const
   validate_fields(mine, fields, context);
   const h5::ErrorSilencer silence;
   const std::string tmp = path + ".tmp";
-  h5::Handle f = h5::create_parallel_file(tmp, block.comm, context);
-  write_meta(f.get(), block.whole, meta, context);
-  h5::Handle group = h5::create_group(f.get(), "fields", context);
-  const h5::Block b{{hsize_t(block.whole.nz), hsize_t(block.whole.ny), hsize_t(block.whole.nx)},
-                    {0, hsize_t(block.oy), hsize_t(block.ox)},
-                    {hsize_t(block.whole.nz), hsize_t(block.ny), hsize_t(block.nx)}};
-  for (const HostField& field : fields) h5::write_dataset_block(group.get(), field.name, b, field.data.data(), context);
-  h5::check(group.close(), context, "H5Gclose of group fields");
-  h5::check(f.close(), context, "H5Fclose (MPI-IO) of " + tmp);  // collective: every block is in the file
+  {
+    const h5::AbortRanksOnError collective(block.comm);
+    h5::Handle f = h5::create_parallel_file(tmp, block.comm, context);
+    write_meta(f.get(), block.whole, meta, context);
+    h5::Handle group = h5::create_group(f.get(), "fields", context);
+    const h5::Block b{{hsize_t(block.whole.nz), hsize_t(block.whole.ny), hsize_t(block.whole.nx)},
+                      {0, hsize_t(block.oy), hsize_t(block.ox)},
+                      {hsize_t(block.whole.nz), hsize_t(block.ny), hsize_t(block.nx)}};
+    for (const HostField& field : fields)
+      h5::write_dataset_block(group.get(), field.name, b, field.data.data(), context);
+    h5::check(group.close(), context, "H5Gclose of group fields");
+    h5::check(f.close(), context, "H5Fclose (MPI-IO) of " + tmp);
+    h5::barrier(block.comm);  // every rank's block is in the file before it is renamed
+  }
   // no fsync, as write_snapshot; the rename keeps readers from seeing a partial file
   if (h5::rank_in(block.comm) == 0) fileutil::rename_into_place(tmp, path, context);
 }

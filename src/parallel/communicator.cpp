@@ -137,8 +137,9 @@ namespace {
 // GRANHYDRO_MPI_DEVICE_BUFFERS=1 or 0 when set; -1 otherwise.
 int device_buffers_override() {
   const char* v = std::getenv("GRANHYDRO_MPI_DEVICE_BUFFERS");
-  if (v == nullptr || *v == '\0') return -1;
-  return std::string(v) == "0" ? 0 : 1;
+  if (v == nullptr) return -1;
+  const std::string s = v;
+  return s == "1" ? 1 : s == "0" ? 0 : -1;  // anything else: detected
 }
 }  // namespace
 

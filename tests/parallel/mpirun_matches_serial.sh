@@ -6,7 +6,8 @@
 #   3. a rank killed (SIGKILL) mid-run leaves the last checkpoint intact: it restarts on 1 rank;
 #   4. --ranks-x that does not fit is refused (exit 2) before anything is written;
 #   5. the sweep (one rank so far) is refused on two;
-#   6. the wall-time limit and SIGTERM stop every rank with a checkpoint that restarts.
+#   6. the wall-time limit and SIGTERM stop every rank with a checkpoint that restarts;
+#   7. a write failing on one rank only ends the job (exit 1) instead of hanging it.
 # usage: mpirun_matches_serial.sh GRANHYDRO MPIEXEC
 set -u
 exe=$1 mpiexec=$2
@@ -122,6 +123,15 @@ wait $job; rc=$?
 [ $rc -eq 143 ] || fail "SIGTERM to mpirun: rc $rc, not 143: $(tail -3 "$work/t.log")"
 mpi 2 "$exe" run --restart "$work/termed/checkpoint.h5" --quiet --set run.max_steps=1 > "$work/t2.log" 2>&1 \
   || fail "the SIGTERM checkpoint does not restart on 2 ranks: $(tail -3 "$work/t2.log")"
+
+# 7. a write that fails on one rank only (rank 0 may not grow a file past 40 KB: its snapshot's
+#    collective write fails there and nowhere else) ends the whole job with exit code 1 and the
+#    error, instead of leaving the other rank waiting in the collective call forever
+timeout 120 "$mpiexec" -n 2 --oversubscribe bash -c \
+  'trap "" XFSZ; if [ "$OMPI_COMM_WORLD_RANK" = 0 ]; then ulimit -f 40; fi; exec "$0" "$@"' \
+  "$exe" run "$work/c.toml" --quiet --set output.dir=\""$work/efbig"\" > "$work/e.log" 2>&1; rc=$?
+[ $rc -eq 1 ] || fail "a write failing on rank 0 alone: rc $rc, not 1 (124: the job hung): $(tail -3 "$work/e.log")"
+grep -q "granhydro: error: snapshot" "$work/e.log" || fail "a write failing on rank 0 alone: no error message"
 
 echo "$fails failed"
 [ $fails -eq 0 ]

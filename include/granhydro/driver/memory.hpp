@@ -26,14 +26,16 @@ struct RankShare {
 MemoryEstimate estimate_memory(const SimConfig& c, bool restart = false, const RankShare& share = {});
 
 struct AvailableMemory {
-  double bytes = -1;   // < 0: unknown (nothing is refused then)
-  std::string source;  // where the number came from, for messages
+  double bytes = -1;         // < 0: unknown (nothing is refused then)
+  std::string source;        // where the number came from, for messages
+  bool per_process = false;  // bytes is this process's own limit (RLIMIT_AS), not the node's
 };
 
 // Memory this process can still allocate: the smallest of /proc/meminfo's MemAvailable (else
 // sysconf's available pages), the cgroup's memory.max - memory.current, and RLIMIT_AS minus the
 // address space in use. The environment variable GRANHYDRO_MEMORY_AVAILABLE (bytes) replaces it.
-AvailableMemory available_memory();
+// node_only: without the per-process limit (RLIMIT_AS).
+AvailableMemory available_memory(bool node_only = false);
 
 // "1.5 GiB"
 std::string memory_text(double bytes);

@@ -32,6 +32,20 @@ struct Block {
 void write_dataset_block(hid_t loc, const std::string& name, const Block& b, const double* data,
                          const std::string& context);
 
+// For its lifetime, an HDF5 failure on this rank ends every rank of `comm` (MPI_Abort, exit code
+// 1, the message on stderr) instead of throwing: around the collective part of a write, where
+// one rank's exception would leave the others in a collective call. A no-op in a serial build.
+class AbortRanksOnError {
+ public:
+  explicit AbortRanksOnError(int comm);
+  ~AbortRanksOnError();
+  AbortRanksOnError(const AbortRanksOnError&) = delete;
+  AbortRanksOnError& operator=(const AbortRanksOnError&) = delete;
+};
+
+// Every rank of `comm` waits for the others (MPI_Barrier); nothing for comm < 0.
+void barrier(int comm);
+
 // This rank's number in `comm` (0 for comm < 0, no communicator, and in a serial HDF5's build).
 int rank_in(int comm);
 

@@ -64,6 +64,13 @@ void check(herr_t status, const std::string& context, const std::string& what);
 Handle checked(hid_t id, Handle::Closer closer, const std::string& context, const std::string& what);
 [[noreturn]] void fail(const std::string& context, const std::string& what);
 
+// While a hook is set (on this thread), fail() and check() hand their message to it instead of
+// throwing, and it must not return: for a file written by several ranks together, where
+// unwinding would close handles (collective calls) on this rank alone and leave the others
+// waiting forever (io/hdf5_parallel.hpp's AbortRanksOnError ends them all instead).
+using FailureHook = void (*)(const std::string& message, int comm);
+void set_failure_hook(FailureHook hook, int comm);
+
 // Files written by granhydro are built in memory (HDF5's core driver, no backing store) and
 // written out by fileutil::write_file. HDF5 1.10's H5Fclose, if its final flush fails (full
 // disk), frees the file but keeps its id, and the library then crashes at exit; a memory file's

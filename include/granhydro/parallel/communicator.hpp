@@ -49,7 +49,7 @@ class Communicator {
   void barrier() const;
   // Whether the MPI library takes device (GPU) memory in its calls: a CUDA-aware OpenMPI (asked
   // with MPIX_Query_cuda_support), or as the environment says (GRANHYDRO_MPI_DEVICE_BUFFERS=1 or
-  // 0 overrides the detection). False without MPI.
+  // 0 overrides the detection; other values are ignored). False without MPI.
   static bool accepts_device_memory();
   // How many ranks of this communicator share this rank's node (its memory); collective. 1
   // without MPI.
