@@ -14,6 +14,10 @@
 #include "granhydro/io/hdf5_util.hpp"
 #include "io_test_util.hpp"
 
+#ifndef GRANHYDRO_IO_TEST_DATA  // set by tests/io/tests.cmake; the compile-only checks lack it
+#define GRANHYDRO_IO_TEST_DATA "tests/io/data"
+#endif
+
 using granhydro::CheckpointState;
 using granhydro::IoError;
 using granhydro::testing::TempDir;
