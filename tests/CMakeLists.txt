@@ -35,6 +35,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_memory.cpp
   unit/test_rkl2_coefficients.cpp
   unit/test_loops.cpp
+  unit/test_halo_split.cpp
   unit/test_primitives.cpp
 )
 

@@ -1,25 +1,31 @@
 #include "granhydro/boundary/block_halo.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
+#include "granhydro/mesh/halo_split.hpp"
 #include "granhydro/mesh/loops.hpp"
 
 namespace granhydro {
 namespace {
 
 // Copy between the ghost-width slab of direction dir starting at array index `first` and a flat
-// buffer (pack: slab -> buffer; unpack: buffer -> slab), over the full extent of the other two
-// array directions. Buffer order: var, other0, other1, position in the slab (fastest).
+// buffer (pack: slab -> buffer; unpack: buffer -> slab), over every z and the rows [o1_first,
+// o1_first + e1) of the other horizontal direction. Buffer order: var, z, row, position in the
+// slab (fastest).
 struct SlabCopy {
   Array4 a;
   Kokkos::View<double*, ExecSpace::memory_space> buf;
   int dir, first, gh;
-  int e0, e1;  // extents of the two other array directions, slowest first
+  int e0, e1;    // z extent, rows
+  int o1_first;  // the first row
   bool pack;
 
   KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
     long r = idx;
     const int g = int(r % gh);
     r /= gh;
-    const int o1 = int(r % e1);
+    const int o1 = o1_first + int(r % e1);
     r /= e1;
     const int o0 = int(r % e0);
     const int v = int(r / e0);
@@ -32,6 +38,12 @@ struct SlabCopy {
   }
 };
 
+// GRANHYDRO_HALO_OVERLAP=0 turns the overlap off; anything else (or nothing) leaves it on.
+bool overlap_from_environment() {
+  const char* v = std::getenv("GRANHYDRO_HALO_OVERLAP");
+  return !(v && std::strcmp(v, "0") == 0);
+}
+
 }  // namespace
 
 BlockHalo::BlockHalo(const Grid& block, const Decomposition& d, const Communicator& comm, bool periodic_z)
@@ -39,54 +51,112 @@ BlockHalo::BlockHalo(const Grid& block, const Decomposition& d, const Communicat
       decomposition_(d),
       comm_(comm),
       local_(block, periodic_z, d.ranks_x == 1, d.ranks_y == 1),
-      direct_(kHostMemory || Communicator::accepts_device_memory()) {}
+      direct_(kHostMemory || Communicator::accepts_device_memory()),
+      overlap_(overlap_from_environment()) {}
 
-void BlockHalo::exchange_cut(const Array4& a, int dir) const {
+bool BlockHalo::cut(int dir) const {
+  return dir == 0 ? grid_.gx > 0 && decomposition_.ranks_x > 1 : grid_.gy > 0 && decomposition_.ranks_y > 1;
+}
+
+void BlockHalo::post(const Array4& a, Messages& m, int dir, int o1_first, int o1_count, int tag) const {
   const int nvar = int(a.extent(0));
   const int n = dir == 0 ? grid_.nx : grid_.ny, gh = dir == 0 ? grid_.gx : grid_.gy;
-  const int e0 = grid_.NZ(), e1 = dir == 0 ? grid_.NY() : grid_.NX();
-  const long count = long(nvar) * e0 * e1 * gh;  // one slab
-  if (long(send_.extent(0)) < 2 * count) {
-    send_ = Buffer("halo_send", 2 * count);
-    recv_ = Buffer("halo_recv", 2 * count);
+  const int e0 = grid_.NZ();
+  const long count = long(nvar) * e0 * o1_count * gh;  // one slab
+  if (long(m.send.extent(0)) < 2 * count) {
+    m.send = Buffer("halo_send", 2 * count);
+    m.recv = Buffer("halo_recv", 2 * count);
     if (!direct_) {
-      send_host_ = Kokkos::create_mirror_view(send_);
-      recv_host_ = Kokkos::create_mirror_view(recv_);
+      m.send_host = Kokkos::create_mirror_view(m.send);
+      m.recv_host = Kokkos::create_mirror_view(m.recv);
     }
   }
+  m.dir = dir;
+  m.o1_first = o1_first;
+  m.o1_count = o1_count;
+  m.count = count;
   const Decomposition& d = decomposition_;
   const int lower = dir == 0 ? d.rank_at(d.cx() - 1, d.cy()) : d.rank_at(d.cx(), d.cy() - 1);
   const int upper = dir == 0 ? d.rank_at(d.cx() + 1, d.cy()) : d.rank_at(d.cx(), d.cy() + 1);
   using Range = std::pair<long, long>;
   const Range low(0L, count), high(count, 2 * count), both(0L, 2 * count);
   // Buffer halves: [0, count) the lower side's slab, [count, 2 count) the upper side's.
-  // Sent: the lowest interior slab [gh, 2 gh) down, the highest [n, n + gh) up. Received: the
-  // lower block's highest into the ghosts [0, gh), the upper block's lowest into [n + gh, n + 2 gh).
+  // Sent: the lowest interior slab [gh, 2 gh) down, the highest [n, n + gh) up.
   Kokkos::parallel_for("halo_pack", Policy(0, count),
-                       SlabCopy{a, Kokkos::subview(send_, low), dir, gh, gh, e0, e1, true});
+                       SlabCopy{a, Kokkos::subview(m.send, low), dir, gh, gh, e0, o1_count, o1_first, true});
   Kokkos::parallel_for("halo_pack", Policy(0, count),
-                       SlabCopy{a, Kokkos::subview(send_, high), dir, n, gh, e0, e1, true});
+                       SlabCopy{a, Kokkos::subview(m.send, high), dir, n, gh, e0, o1_count, o1_first, true});
   if (direct_) {
     ExecSpace().fence();  // the packs are done before MPI reads the buffer
-    comm_.exchange_both(send_.data(), send_.data() + count, recv_.data(), recv_.data() + count, count, lower, upper,
-                        dir);
+    m.pending = comm_.post_both(m.send.data(), m.send.data() + count, m.recv.data(), m.recv.data() + count, count,
+                                lower, upper, tag);
   } else {
-    Kokkos::deep_copy(Kokkos::subview(send_host_, both), Kokkos::subview(send_, both));
-    comm_.exchange_both(send_host_.data(), send_host_.data() + count, recv_host_.data(), recv_host_.data() + count,
-                        count, lower, upper, dir);
-    Kokkos::deep_copy(Kokkos::subview(recv_, both), Kokkos::subview(recv_host_, both));
+    Kokkos::deep_copy(Kokkos::subview(m.send_host, both), Kokkos::subview(m.send, both));
+    m.pending = comm_.post_both(m.send_host.data(), m.send_host.data() + count, m.recv_host.data(),
+                                m.recv_host.data() + count, count, lower, upper, tag);
   }
+}
+
+void BlockHalo::complete(const Array4& a, Messages& m) const {
+  const int dir = m.dir;
+  const long count = m.count;
+  const int n = dir == 0 ? grid_.nx : grid_.ny, gh = dir == 0 ? grid_.gx : grid_.gy;
+  const int e0 = grid_.NZ();
+  using Range = std::pair<long, long>;
+  const Range low(0L, count), high(count, 2 * count), both(0L, 2 * count);
+  comm_.wait(m.pending);
+  if (!direct_) Kokkos::deep_copy(Kokkos::subview(m.recv, both), Kokkos::subview(m.recv_host, both));
+  // Received: the lower block's highest slab into the ghosts [0, gh), the upper block's lowest
+  // into [n + gh, n + 2 gh).
   Kokkos::parallel_for("halo_unpack", Policy(0, count),
-                       SlabCopy{a, Kokkos::subview(recv_, low), dir, 0, gh, e0, e1, false});
+                       SlabCopy{a, Kokkos::subview(m.recv, low), dir, 0, gh, e0, m.o1_count, m.o1_first, false});
   Kokkos::parallel_for("halo_unpack", Policy(0, count),
-                       SlabCopy{a, Kokkos::subview(recv_, high), dir, n + gh, gh, e0, e1, false});
+                       SlabCopy{a, Kokkos::subview(m.recv, high), dir, n + gh, gh, e0, m.o1_count, m.o1_first, false});
+}
+
+void BlockHalo::exchange_cut(const Array4& a, int dir) const {
+  post(a, messages_[dir], dir, 0, dir == 0 ? grid_.NY() : grid_.NX(), dir);
+  complete(a, messages_[dir]);
+}
+
+void BlockHalo::exchange_corners(const Array4& a) const {
+  const int gy = grid_.gy, ny = grid_.ny;
+  post(a, messages_[2], 0, 0, gy, 2);
+  post(a, messages_[3], 0, ny + gy, gy, 3);
+  complete(a, messages_[2]);
+  complete(a, messages_[3]);
 }
 
 void BlockHalo::exchange(const Array4& a) const {
   // x before y (the y slabs carry the x ghosts just filled: the corners), z last (local).
-  if (grid_.gx > 0 && decomposition_.ranks_x > 1) exchange_cut(a, 0);
-  if (grid_.gy > 0 && decomposition_.ranks_y > 1) exchange_cut(a, 1);
+  if (cut(0)) exchange_cut(a, 0);
+  if (cut(1)) exchange_cut(a, 1);
   local_.exchange(a);
+}
+
+bool BlockHalo::begin(const Array4& a) const {
+  if (!overlap_ || !(cut(0) || cut(1))) {
+    exchange(a);
+    return false;
+  }
+  const bool both = cut(0) && cut(1);
+  // Every slab reads interior cells only, before any ghost below is written.
+  if (cut(0)) post(a, messages_[0], 0, both ? grid_.gy : 0, both ? grid_.ny : grid_.NY(), 0);
+  if (cut(1)) post(a, messages_[1], 1, both ? grid_.gx : 0, both ? grid_.nx : grid_.NX(), 1);
+  local_.wrap_columns(a, columns_on_time(grid_, cut(0), cut(1)));
+  pending_ = true;
+  return true;
+}
+
+void BlockHalo::finish(const Array4& a) const {
+  if (!pending_) return;
+  if (cut(0)) complete(a, messages_[0]);
+  if (cut(1)) complete(a, messages_[1]);
+  if (cut(0) && cut(1)) exchange_corners(a);  // reads the y ghosts just unpacked
+  Box late_columns[4];
+  const int n = columns_late(grid_, cut(0), cut(1), late_columns);
+  for (int q = 0; q < n; ++q) local_.wrap_columns(a, late_columns[q]);
+  pending_ = false;
 }
 
 }  // namespace granhydro

@@ -8,17 +8,17 @@ namespace {
 struct PeriodicWrap {
   Array4 a;
   int dir, n, gh;  // direction, interior cells along it, ghost width
-  int e0, e1;      // extents of the two other (array) directions
-  int nvar;
+  int b0, b1;      // first indices of the two other (array) directions, slowest first
+  int e0, e1;      // and their extents
 
   KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
     // idx runs over var x other0 x other1 x (2 gh) ghost positions
     long r = idx;
     const int gpos = int(r % (2 * gh));
     r /= 2 * gh;
-    const int o1 = int(r % e1);
+    const int o1 = b1 + int(r % e1);
     r /= e1;
-    const int o0 = int(r % e0);
+    const int o0 = b0 + int(r % e0);
     r /= e0;
     const int v = int(r);
     const int c = gpos < gh ? gpos : n + gpos;  // ghost index along dir: [0, gh) or [n+gh, n+2gh)
@@ -34,25 +34,31 @@ struct PeriodicWrap {
 
 }  // namespace
 
-void PeriodicHalo::exchange(const Array4& a) const {
+void PeriodicHalo::exchange(const Array4& a) const { wrap_columns(a, Box{0, 0, 0, grid_.NX(), grid_.NY(), 1}); }
+
+void PeriodicHalo::wrap_columns(const Array4& a, const Box& c) const {
   const int nvar = int(a.extent(0));
-  const int NX = grid_.NX(), NY = grid_.NY(), NZ = grid_.NZ();
   const int dims[3] = {grid_.nx, grid_.ny, grid_.nz};
   const int ghosts[3] = {grid_.gx, grid_.gy, grid_.gz};
   for (int dir = 0; dir < 3; ++dir) {
     if (ghosts[dir] == 0 || !wrap_[dir]) continue;
-    int e0, e1;  // the other two array extents, slowest first
+    // The other two array directions, slowest first: z is whole, x and y those of the columns.
+    int b0 = 0, b1, e0, e1;
     if (dir == 0) {
-      e0 = NZ;
-      e1 = NY;
+      e0 = grid_.NZ();
+      b1 = c.j0;
+      e1 = c.nj;
     } else if (dir == 1) {
-      e0 = NZ;
-      e1 = NX;
+      e0 = grid_.NZ();
+      b1 = c.i0;
+      e1 = c.ni;
     } else {
-      e0 = NY;
-      e1 = NX;
+      b0 = c.j0;
+      e0 = c.nj;
+      b1 = c.i0;
+      e1 = c.ni;
     }
-    PeriodicWrap k{a, dir, dims[dir], ghosts[dir], e0, e1, nvar};
+    PeriodicWrap k{a, dir, dims[dir], ghosts[dir], b0, b1, e0, e1};
     const char* names[3] = {"halo_x", "halo_y", "halo_z"};
     Kokkos::parallel_for(names[dir], Policy(0, long(nvar) * e0 * e1 * 2 * ghosts[dir]), k);
   }

@@ -5,15 +5,16 @@ namespace {
 
 struct MirrorWalls {
   Array4 W;
-  int nz, gz, NY, NX;
+  int nz, gz;
+  int i0, j0, NY, NX;      // the columns: [i0, i0 + NX) x [j0, j0 + NY)
   double tangential_sign;  // -1 no-slip, +1 free-slip
   double gdz;              // g_eff dz: the ghost pressure continues the hydrostatic profile
 
   KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
     long r = idx;
-    const int i = int(r % NX);
+    const int i = i0 + int(r % NX);
     r /= NX;
-    const int j = int(r % NY);
+    const int j = j0 + int(r % NY);
     r /= NY;
     const int layer = int(r % gz);
     r /= gz;
@@ -36,10 +37,14 @@ struct MirrorWalls {
 }  // namespace
 
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff) {
-  if (grid.gz == 0) return;
+  fill_wall_ghosts(W, grid, walls, g_eff, Box{0, 0, 0, grid.NX(), grid.NY(), 1});
+}
+
+void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& c) {
+  if (grid.gz == 0 || c.ni == 0 || c.nj == 0) return;
   MirrorWalls k{
-      W, grid.nz, grid.gz, grid.NY(), grid.NX(), walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * grid.dz};
-  Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * grid.NY() * grid.NX()), k);
+      W, grid.nz, grid.gz, c.i0, c.j0, c.nj, c.ni, walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * grid.dz};
+  Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * c.nj * c.ni), k);
 }
 
 }  // namespace granhydro

@@ -6,6 +6,7 @@
 #include "granhydro/boundary/block_halo.hpp"
 #include "granhydro/boundary/walls.hpp"
 #include "granhydro/diagnostics/layer_diagnostics.hpp"
+#include "granhydro/mesh/halo_split.hpp"
 #include "granhydro/mesh/interior_walk.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/positivity.hpp"
@@ -57,20 +58,66 @@ Simulation::Simulation(const SimConfig& cfg, const Decomposition& d, const Commu
 }
 
 void Simulation::fill_ghosts(double t) {
+  begin_ghosts(t);
+  finish_ghosts();
+}
+
+void Simulation::begin_ghosts(double t) {
+  finish_ghosts();  // one exchange in flight at a time
   KernelTimes::Scope s(times_, "boundaries");
-  halo_->exchange(fields_.W);
-  const double g_eff = plate_.gravity(t);
-  if (!cfg_.grid.periodic_z) fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, g_eff);
+  ghosts_in_flight_ = halo_->begin(fields_.W);
+  ghosts_t_ = t;
+  late_[0] = halo_->late(0);
+  late_[1] = halo_->late(1);
+  // The walls mirror each column's own cells: those of the columns that are not late now.
+  if (!cfg_.grid.periodic_z)
+    fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, plate_.gravity(t),
+                     columns_on_time(fields_.grid, late_[0], late_[1]));
+}
+
+void Simulation::finish_ghosts() {
+  if (!ghosts_in_flight_) return;
+  KernelTimes::Scope s(times_, "boundaries");
+  halo_->finish(fields_.W);
+  ghosts_in_flight_ = false;
+  if (cfg_.grid.periodic_z) return;
+  Box late_columns[4];  // those that landed: their wall ghosts are the neighbour's, before its walls
+  const int n = columns_late(fields_.grid, late_[0], late_[1], late_columns);
+  for (int q = 0; q < n; ++q)
+    fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, plate_.gravity(ghosts_t_), late_columns[q]);
+}
+
+void Simulation::each_face_box(const std::function<void(int, const Box&)>& work) {
+  const Grid& g = fields_.grid;
+  if (!ghosts_in_flight_) {
+    for (int d = 0; d < 3; ++d)
+      if (g.active(d)) work(d, g.faces(d));
+    return;
+  }
+  HaloSplit parts[3];
+  for (int d = 0; d < 3; ++d)
+    if (g.active(d)) parts[d] = split_by_halo(g.faces(d), g, late_[0], late_[1]);
+  {
+    // Unfenced: on a GPU the inner kernels run while finish_ghosts waits for the messages.
+    KernelTimes::Unfenced overlap(times_);
+    for (int d = 0; d < 3; ++d)
+      if (g.active(d) && parts[d].inner.size() > 0) work(d, parts[d].inner);
+  }
+  finish_ghosts();
+  for (int d = 0; d < 3; ++d)
+    for (int r = 0; g.active(d) && r < parts[d].rims; ++r) work(d, parts[d].rim[r]);
 }
 
 void Simulation::refresh_primitives(double t) { refresh_primitives(t, counters_, 1.0); }
 
-void Simulation::refresh_primitives(double t, Counters& tally, double weight) {
+void Simulation::refresh_primitives(double t, Counters& tally, double weight, bool in_flight) {
   FloorReport r;
   {
     KernelTimes::Scope s(times_, "primitives");
     r = compute_primitives(fields_, cfg_.granular, cfg_.floors);
   }
+  // The messages travel during the reduction below (and, in_flight, the first fluxes).
+  begin_ghosts(t);
   if (comm_.size() > 1) {  // every rank stops on a bad cell anywhere, and counts every floor
     double v[6] = {r.bad_cells, r.nu_floor_cells, r.mass_added, r.T_floor_cells, r.energy_added, r.cap_cells};
     comm_.sum(v, 6);
@@ -81,13 +128,16 @@ void Simulation::refresh_primitives(double t, Counters& tally, double weight) {
     r.energy_added = v[4];
     r.cap_cells = v[5];
   }
-  if (r.bad_cells > 0) fail_bad_state("primitives");
+  if (r.bad_cells > 0) {
+    finish_ghosts();
+    fail_bad_state("primitives");
+  }
   tally.nu_floor_cells += r.nu_floor_cells;
   tally.mass_added += weight * r.mass_added;
   tally.T_floor_cells += r.T_floor_cells;
   tally.energy_added += weight * r.energy_added;
   tally.cap_cells += r.cap_cells;
-  fill_ghosts(t);
+  if (!in_flight) finish_ghosts();
 }
 
 void Simulation::fail_bad_state(const char* where) {
@@ -130,17 +180,17 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   const double g_eff = plate_.gravity(t_stage);
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
   const bool loss = nc.collisional_loss && !split_;  // split: integrated exactly, apart
-  for (int d = 0; d < 3; ++d) {
-    if (!fields_.grid.active(d)) continue;
+  const bool transport = nc.transport && !split_;
+  each_face_box([&](int d, const Box& faces) {
     {
       KernelTimes::Scope s(times_, "inviscid_flux");
-      inviscid_flux(fields_, d, fp);
+      inviscid_flux(fields_, d, fp, faces);
     }
-    if (nc.transport && !split_) {
+    if (transport) {
       KernelTimes::Scope s(times_, "viscous_flux");
-      viscous_flux(fields_, d, fp);
+      viscous_flux(fields_, d, fp, faces);  // onto the inviscid flux of the same faces
     }
-  }
+  });
   double flagged;
   {
     KernelTimes::Scope s(times_, "update");
@@ -175,7 +225,7 @@ bool Simulation::hyperbolic_step(double dt, Counters& tally, double& plate, doub
   // Heun: U = U0/2 + (U1 + dt L(U1))/2 = U0 + dt (L(U0) + L(U1))/2, so each stage's fluxes
   // weigh 1/2, and a floor applied to U1 keeps half its weight.
   if (!rhs_and_update(t_, dt, 0.0, 1.0, 0.5, tally, plate, ceiling)) return false;
-  refresh_primitives(t_ + dt, tally, 0.5);
+  refresh_primitives(t_ + dt, tally, 0.5, true);  // the fluxes land the ghosts
   return rhs_and_update(t_ + dt, dt, 0.5, 0.5, 0.5, tally, plate, ceiling);
 }
 

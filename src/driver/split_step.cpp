@@ -72,11 +72,10 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
       KernelTimes::Scope sc(times_, "viscous_flux");
       inviscid_wall_flux(fields_, fp);
     }
-    for (int d = 0; d < 3; ++d) {
-      if (!fields_.grid.active(d)) continue;
+    each_face_box([&](int d, const Box& faces) {
       KernelTimes::Scope sc(times_, "viscous_flux");
-      viscous_flux(fields_, d, fp);
-    }
+      viscous_flux(fields_, d, fp, faces);
+    });
     WallForces f;  // this rank's, from this stage's fluxes (the stage below leaves them as they are)
     if (walls) {
       KernelTimes::Scope sc(times_, "diagnostics");
@@ -101,8 +100,9 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.
     tally.T_floor_cells += r.T_floor_cells;
     tally.energy_added += rkl2_survival(s, j) * r.energy_added;
-    fill_ghosts(t);
+    begin_ghosts(t);  // the next stage's fluxes land them
   }
+  finish_ghosts();
   plate += plate_sum.value();
   ceiling += ceiling_sum.value();
   return true;

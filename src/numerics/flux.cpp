@@ -255,11 +255,11 @@ struct InviscidFlux {
 };
 
 template <int D, Limiter lim, Riemann rs>
-void launch_inviscid(const Fields& f, const FluxParams& p) {
+void launch_inviscid(const Fields& f, const FluxParams& p, const Box& faces) {
   const Grid& gr = f.grid;
   InviscidFlux<D, lim, rs> k{f.W,
                              f.F[D],
-                             gr.faces(D),
+                             faces,
                              p.granular,
                              D == 2 ? p.g_eff * gr.dz : 0.0,
                              D == 2 ? WallFaces::of(gr, p.z_walls) : WallFaces{}};
@@ -269,16 +269,16 @@ void launch_inviscid(const Fields& f, const FluxParams& p) {
 
 // Limiter and solver become template parameters here, once per launch (AthenaK's dispatch).
 template <int D>
-void launch_inviscid(const Fields& f, const FluxParams& p) {
+void launch_inviscid(const Fields& f, const FluxParams& p, const Box& faces) {
   const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
   if (mc && hll)
-    launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p);
+    launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p, faces);
   else if (mc)
-    launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p);
+    launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p, faces);
   else if (hll)
-    launch_inviscid<D, Limiter::minmod, Riemann::hll>(f, p);
+    launch_inviscid<D, Limiter::minmod, Riemann::hll>(f, p, faces);
   else
-    launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p);
+    launch_inviscid<D, Limiter::minmod, Riemann::rusanov>(f, p, faces);
 }
 
 // The z faces of the plate and the ceiling only: two layers of faces, one face per iteration.
@@ -313,13 +313,15 @@ void inviscid_wall_flux(const Fields& f, const FluxParams& p) {
   if (p.z_walls && f.grid.active(2)) launch_inviscid_walls(f, p);
 }
 
-void inviscid_flux(const Fields& f, int dir, const FluxParams& p) {
+void inviscid_flux(const Fields& f, int dir, const FluxParams& p) { inviscid_flux(f, dir, p, f.grid.faces(dir)); }
+
+void inviscid_flux(const Fields& f, int dir, const FluxParams& p, const Box& faces) {
   if (dir == 0)
-    launch_inviscid<0>(f, p);
+    launch_inviscid<0>(f, p, faces);
   else if (dir == 1)
-    launch_inviscid<1>(f, p);
+    launch_inviscid<1>(f, p, faces);
   else
-    launch_inviscid<2>(f, p);
+    launch_inviscid<2>(f, p, faces);
 }
 
 }  // namespace granhydro

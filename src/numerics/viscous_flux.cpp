@@ -79,13 +79,13 @@ struct ViscousFlux {
 };
 
 template <int D>
-void launch_viscous(const Fields& f, const FluxParams& p) {
+void launch_viscous(const Fields& f, const FluxParams& p, const Box& faces) {
   const Grid& gr = f.grid;
   const bool walls = D == 2 && p.z_walls;
   ViscousFlux<D> k{
       f.W,
       f.F[D],
-      gr.faces(D),
+      faces,
       {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
       InelasticWall::of(p.walls, walls),
       walls ? WallFaces::of(gr, true) : WallFaces{},
@@ -98,13 +98,15 @@ void launch_viscous(const Fields& f, const FluxParams& p) {
 
 }  // namespace
 
-void viscous_flux(const Fields& f, int dir, const FluxParams& p) {
+void viscous_flux(const Fields& f, int dir, const FluxParams& p) { viscous_flux(f, dir, p, f.grid.faces(dir)); }
+
+void viscous_flux(const Fields& f, int dir, const FluxParams& p, const Box& faces) {
   if (dir == 0)
-    launch_viscous<0>(f, p);
+    launch_viscous<0>(f, p, faces);
   else if (dir == 1)
-    launch_viscous<1>(f, p);
+    launch_viscous<1>(f, p, faces);
   else
-    launch_viscous<2>(f, p);
+    launch_viscous<2>(f, p, faces);
 }
 
 }  // namespace granhydro

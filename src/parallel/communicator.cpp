@@ -101,12 +101,13 @@ void Communicator::send_receive(const double* send, long n, int dest, double* re
         "Sendrecv");
 }
 
-void Communicator::exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper,
-                                 long n, int lower, int upper, int tag) const {
+Communicator::Pending Communicator::post_both(const double* to_lower, const double* to_upper, double* from_lower,
+                                              double* from_upper, long n, int lower, int upper, int tag) const {
+  Pending p;
   if (handle_ < 0) {  // one rank: its own neighbour on both sides
     std::copy(to_lower, to_lower + n, from_upper);
     std::copy(to_upper, to_upper + n, from_lower);
-    return;
+    return p;
   }
   const int c = count_of(n, "halo message");
   MPI_Request r[4];
@@ -115,7 +116,18 @@ void Communicator::exchange_both(const double* to_lower, const double* to_upper,
   check(MPI_Irecv(from_lower, c, MPI_DOUBLE, lower, 2 * tag + 1, comm_of(handle_), &r[1]), "Irecv");
   check(MPI_Isend(to_lower, c, MPI_DOUBLE, lower, 2 * tag, comm_of(handle_), &r[2]), "Isend");
   check(MPI_Isend(to_upper, c, MPI_DOUBLE, upper, 2 * tag + 1, comm_of(handle_), &r[3]), "Isend");
-  check(MPI_Waitall(4, r, MPI_STATUSES_IGNORE), "Waitall");
+  for (int q = 0; q < 4; ++q) p.request[q] = int(MPI_Request_c2f(r[q]));
+  p.count = 4;
+  return p;
+}
+
+void Communicator::wait(Pending& p) const {
+  if (p.count == 0) return;
+  MPI_Request r[4];
+  const int n = p.count;
+  for (int q = 0; q < n; ++q) r[q] = MPI_Request_f2c(p.request[q]);
+  p.count = 0;
+  check(MPI_Waitall(n, r, MPI_STATUSES_IGNORE), "Waitall");
 }
 
 void Communicator::barrier() const {
@@ -190,11 +202,13 @@ std::vector<double> Communicator::gather(const std::vector<double>& mine) const 
 void Communicator::send_receive(const double* send, long n, int, double* recv, long m, int, int) const {
   std::copy(send, send + std::min(n, m), recv);
 }
-void Communicator::exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper,
-                                 long n, int, int, int) const {
+Communicator::Pending Communicator::post_both(const double* to_lower, const double* to_upper, double* from_lower,
+                                              double* from_upper, long n, int, int, int) const {
   std::copy(to_lower, to_lower + n, from_upper);
   std::copy(to_upper, to_upper + n, from_lower);
+  return Pending();
 }
+void Communicator::wait(Pending&) const {}
 void Communicator::barrier() const {}
 Communicator Communicator::split(int) const { return *this; }
 int Communicator::ranks_on_node() const { return 1; }
@@ -205,5 +219,11 @@ MpiSession::~MpiSession() {}
 bool MpiSession::built_with_mpi() { return false; }
 
 #endif
+
+void Communicator::exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper,
+                                 long n, int lower, int upper, int tag) const {
+  Pending p = post_both(to_lower, to_upper, from_lower, from_upper, n, lower, upper, tag);
+  wait(p);
+}
 
 }  // namespace granhydro

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -245,6 +246,27 @@ TEST(Decomposed, FullyPeriodicGasIsBitwiseTheSerialRun) {
   c.problem.state = FlowState{0.3, 0.2, -0.1, 0.05, 1.0};
   c.init.perturbation = 0.2;
   expect_decomposition_independent(c, 3.0, false);
+}
+
+// Blocks wide enough in x and y (8 x 6 on 2 x 2 ranks, 16 x 3 on 1 x 4) that the fluxes of their
+// inner faces run while the halo messages travel (boundary/block_halo.hpp, mesh/halo_split.hpp);
+// the narrower blocks above are all rim. Then the same with the overlap turned off.
+SimConfig overlapping() {
+  SimConfig c = shaken(16, 12, 24, 3.0);
+  c.grid.Lz = 40.0;  // the 12 x 8 x 40 layer's height, in 24 cells
+  return c;
+}
+
+TEST(Decomposed, BlocksThatOverlapTheirHaloWithTheirInnerFacesAreBitwiseTheSerialRun) {
+  const SimConfig c = overlapping();
+  expect_decomposition_independent(c, cycles(c, 0.3), false);
+}
+
+TEST(Decomposed, TheHaloWithoutOverlapIsBitwiseTheSerialRunToo) {
+  ::setenv("GRANHYDRO_HALO_OVERLAP", "0", 1);
+  const SimConfig c = overlapping();
+  expect_decomposition_independent(c, cycles(c, 0.3), false);
+  ::unsetenv("GRANHYDRO_HALO_OVERLAP");
 }
 
 // The serial run to t1 and then to t2 (the checkpoint's time is landed on, as by the runs that

@@ -13,5 +13,7 @@ namespace granhydro {
 
 // g_eff: effective gravity at the time the ghosts are for (the ghost pressure is hydrostatic).
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff);
+// The same for the columns (i, j) of `columns` only (k0, nk unused; mesh/halo_split.hpp).
+void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& columns);
 
 }  // namespace granhydro

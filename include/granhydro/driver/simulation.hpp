@@ -117,9 +117,19 @@ class Simulation {
  private:
   // W from U, ghosts filled for time t; checks the state. Floors are added to `tally` with the
   // weight the rest of the step gives the state (1 at the end of a step).
-  void refresh_primitives(double t, Counters& tally, double weight);
+  // in_flight: leave the halo messages travelling (begin_ghosts) for the fluxes to land.
+  void refresh_primitives(double t, Counters& tally, double weight, bool in_flight = false);
   void refresh_primitives(double t);  // into counters_, weight 1
   void fill_ghosts(double t);
+  // fill_ghosts in two halves (boundary/halo.hpp): begin_ghosts leaves a decomposed run's halo
+  // messages in flight, finish_ghosts lands them and refills the wall ghosts of the columns they
+  // brought. Between the two only work that reads no late ghost: each_face_box's inner faces,
+  // the plate and ceiling faces (each reads its own interior column).
+  void begin_ghosts(double t);
+  void finish_ghosts();
+  // work(dir, faces) over every active direction's interior faces, as boxes: with ghosts in flight,
+  // first the faces that read none of them (mesh/halo_split.hpp), then, once landed, the rest.
+  void each_face_box(const std::function<void(int, const Box&)>& work);
   // One stage; false when the positivity fallback left a cell inadmissible (the step is retaken).
   bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally, double& plate,
                       double& ceiling);
@@ -158,6 +168,9 @@ class Simulation {
   StepDiagnostics diag_;
   bool per_step_diagnostics_ = false;
   bool split_ = false;
+  bool ghosts_in_flight_ = false;
+  double ghosts_t_ = 0;            // the time the ghosts in flight are for (the walls' gravity)
+  bool late_[2] = {false, false};  // the directions whose ghosts are in flight (x, y)
   StepInfo info_;
   KernelTimes times_;
 };

@@ -23,11 +23,14 @@ struct FluxParams {
 
 // F[dir] = inviscid flux on every interior face normal to dir.
 void inviscid_flux(const Fields& f, int dir, const FluxParams& p);
+// The same on a box of those faces only (a part of f.grid.faces(dir); mesh/halo_split.hpp).
+void inviscid_flux(const Fields& f, int dir, const FluxParams& p, const Box& faces);
 // F[2] at the plate and ceiling faces only = their inviscid flux (the wall pressure): the bound a
 // parabolic sub-step's wall rule needs (viscous_flux with !add_to_inviscid). No-op without walls.
 void inviscid_wall_flux(const Fields& f, const FluxParams& p);
 // F[dir] += viscous stress and heat flux on every interior face normal to dir (or = when
 // !p.add_to_inviscid). At a wall face the normal momentum flux is clipped at >= 0 either way.
 void viscous_flux(const Fields& f, int dir, const FluxParams& p);
+void viscous_flux(const Fields& f, int dir, const FluxParams& p, const Box& faces);  // on a box of them
 
 }  // namespace granhydro

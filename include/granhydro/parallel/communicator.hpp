@@ -46,6 +46,16 @@ class Communicator {
   // n values each. `lower` and `upper` may be the same rank, or this one.
   void exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper, long n,
                      int lower, int upper, int tag) const;
+  // exchange_both in two halves, for work done while the messages travel: post_both starts them
+  // and returns; the four buffers belong to MPI until wait(p) has returned. Without MPI (or on one
+  // rank) post_both copies at once and wait does nothing.
+  struct Pending {
+    int request[4] = {-1, -1, -1, -1};  // MPI_Request_c2f of the receives and sends
+    int count = 0;
+  };
+  Pending post_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper, long n,
+                    int lower, int upper, int tag) const;
+  void wait(Pending& p) const;
   void barrier() const;
   // Whether the MPI library takes device (GPU) memory in its calls: a CUDA-aware OpenMPI (asked
   // with MPIX_Query_cuda_support), or as the environment says (GRANHYDRO_MPI_DEVICE_BUFFERS=1 or
