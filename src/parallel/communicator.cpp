@@ -91,16 +91,6 @@ std::vector<double> Communicator::gather(const std::vector<double>& mine) const 
   return all;
 }
 
-void Communicator::send_receive(const double* send, long n, int dest, double* recv, long m, int source, int tag) const {
-  if (handle_ < 0) {
-    std::copy(send, send + std::min(n, m), recv);
-    return;
-  }
-  check(MPI_Sendrecv(send, count_of(n, "halo message"), MPI_DOUBLE, dest, tag, recv, count_of(m, "halo message"),
-                     MPI_DOUBLE, source, tag, comm_of(handle_), MPI_STATUS_IGNORE),
-        "Sendrecv");
-}
-
 Communicator::Pending Communicator::post_both(const double* to_lower, const double* to_upper, double* from_lower,
                                               double* from_upper, long n, int lower, int upper, int tag) const {
   Pending p;
@@ -199,9 +189,6 @@ void Communicator::min(double*, int) const {}
 void Communicator::max(double*, int) const {}
 std::vector<double> Communicator::all_gather(const std::vector<double>& mine) const { return mine; }
 std::vector<double> Communicator::gather(const std::vector<double>& mine) const { return mine; }
-void Communicator::send_receive(const double* send, long n, int, double* recv, long m, int, int) const {
-  std::copy(send, send + std::min(n, m), recv);
-}
 Communicator::Pending Communicator::post_both(const double* to_lower, const double* to_upper, double* from_lower,
                                               double* from_upper, long n, int, int, int) const {
   std::copy(to_lower, to_lower + n, from_upper);
@@ -219,11 +206,5 @@ MpiSession::~MpiSession() {}
 bool MpiSession::built_with_mpi() { return false; }
 
 #endif
-
-void Communicator::exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper,
-                                 long n, int lower, int upper, int tag) const {
-  Pending p = post_both(to_lower, to_upper, from_lower, from_upper, n, lower, upper, tag);
-  wait(p);
-}
 
 }  // namespace granhydro

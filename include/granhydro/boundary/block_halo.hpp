@@ -37,7 +37,6 @@ class BlockHalo final : public HaloExchange {
   bool late(int dir) const override { return pending_ && dir < 2 && cut(dir); }
   // Whether MPI gets the (device) buffers themselves, or host copies of them.
   bool direct() const { return direct_; }
-  bool overlaps() const { return overlap_; }
 
  private:
   using Buffer = Kokkos::View<double*, ExecSpace::memory_space>;

@@ -38,17 +38,11 @@ class Communicator {
   // The same on rank 0 only (the others get nothing): what an output written by rank 0 needs,
   // without the whole array on every rank.
   std::vector<double> gather(const std::vector<double>& mine) const;
-  // Send n values to `dest` and receive m from `source` (ranks of this communicator; a rank may
-  // be its own neighbour). Blocking; `tag` tells the two directions of one exchange apart.
-  void send_receive(const double* send, long n, int dest, double* recv, long m, int source, int tag) const;
-  // Both sides of a halo at once (non-blocking, then one wait): to_lower goes to `lower` and the
-  // message from `upper` lands in from_upper, to_upper to `upper` and `lower`'s in from_lower;
-  // n values each. `lower` and `upper` may be the same rank, or this one.
-  void exchange_both(const double* to_lower, const double* to_upper, double* from_lower, double* from_upper, long n,
-                     int lower, int upper, int tag) const;
-  // exchange_both in two halves, for work done while the messages travel: post_both starts them
-  // and returns; the four buffers belong to MPI until wait(p) has returned. Without MPI (or on one
-  // rank) post_both copies at once and wait does nothing.
+  // Both sides of a halo, non-blocking: to_lower goes to `lower` and the message from `upper`
+  // lands in from_upper, to_upper to `upper` and `lower`'s in from_lower; n values each; `lower`
+  // and `upper` may be the same rank, or this one; `tag` tells the exchanges in flight apart.
+  // post_both starts them and returns; the four buffers belong to MPI until wait(p) has
+  // returned. Without MPI (or on one rank) post_both copies at once and wait does nothing.
   struct Pending {
     int request[4] = {-1, -1, -1, -1};  // MPI_Request_c2f of the receives and sends
     int count = 0;
