@@ -10,6 +10,7 @@
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/primitives.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/timestep.hpp"
 #include "granhydro/numerics/update.hpp"
 
@@ -92,6 +93,28 @@ void BM_ViscousFlux(benchmark::State& st) {
 }
 BENCHMARK(BM_ViscousFlux<0>)->Name("BM_ViscousFlux_x")->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ViscousFlux<2>)->Name("BM_ViscousFlux_z")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// One RKL2 stage (j >= 2, the common one) of the parabolic sub-step, on the viscous fluxes of the
+// state: Y_0 = Y_{j-2} = U and tau = 0, so the stage rewrites the state with itself and the
+// iterations see the same numbers.
+void BM_Rkl2Stage(benchmark::State& st) {
+  Simulation& s = state();
+  const Fields& f = s.fields();
+  FluxParams p = flux_params(s);
+  p.add_to_inviscid = false;
+  for (int d = 0; d < 3; ++d)
+    if (s.grid().active(d)) viscous_flux(f, d, p);
+  Kokkos::deep_copy(f.U0, f.U);
+  Kokkos::deep_copy(f.Y_prev, f.U);
+  Kokkos::deep_copy(f.M0, 0.0);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(rkl2_stage(f, 10, 5, 0.0, s.config().floors.T_floor));
+    Kokkos::fence();
+  }
+  // reads U, Y0, Yp, M0 and 4 x 3 fluxes, 10 W read-modify-write; writes Yp
+  report(st, s.grid().cells(), 8.0 * (4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
+}
+BENCHMARK(BM_Rkl2Stage)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_UpdateStage(benchmark::State& st) {
   Simulation& s = state();

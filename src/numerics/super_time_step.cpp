@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "granhydro/mesh/loops.hpp"
+#include "granhydro/mesh/row_pointers.hpp"
 #include "granhydro/numerics/positivity.hpp"
 
 namespace granhydro {
@@ -82,93 +83,156 @@ KOKKOS_INLINE_FUNCTION void rescale_to_temperature(const Array4& W, int k, int j
   if constexpr (!FreezeDufour) W(PDUF, k, j, i) *= ratio * root;
 }
 
-// Branch-free per cell (selects instead of early returns, every variable written out); First:
-// stage 1, which also stores M(Y_0).
-template <bool First>
+// The same on the raw offsets (mesh/row_pointers.hpp): variable v of the cell at o is W[v*sv + o].
+template <bool FreezeDufour>
+KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long o, double T) {
+  const double ratio = T / W[PT * sv + o], root = kmath::sqrt(ratio);
+  W[PT * sv + o] = T;
+  W[PP * sv + o] *= ratio;
+  W[PC * sv + o] *= root;
+  W[PMU * sv + o] *= root;
+  W[PLAM * sv + o] *= root;
+  W[PKAP * sv + o] *= root;
+  W[PGAM * sv + o] *= ratio * root;
+  if constexpr (!FreezeDufour) W[PDUF * sv + o] *= ratio * root;
+}
+
+// Branch-free per cell (selects instead of early returns, every variable written out), on the raw
+// offsets of mesh/row_pointers.hpp so that a host row vectorises; First: stage 1, which also
+// stores M(Y_0); Active: the active directions (mesh/row_pointers.hpp), so that the divergence
+// has no branch.
+template <bool First, int Active>
 struct Rkl2Stage {
-  Array4 U, Y0, Yp, M0, Fx, Fy, Fz, W;
-  double inv_dx, inv_dy, inv_dz;  // 1/spacing, 0 for an inactive direction
+  const double *U, *Y0, *Fx, *Fy, *Fz;
+  double *Yp, *M0, *W;
+  Strides st;
+  double inv_dx, inv_dy, inv_dz;  // 1/spacing (of the active directions)
   double tau, mu, nu, mu_tilde, gamma_tilde;
   double T_floor, vol;
 
   // -div F of variable v: M(Y_{j-1}); there is no mass flux in the parabolic part.
-  KOKKOS_INLINE_FUNCTION double rate(int v, int k, int j, int i) const {
+  KOKKOS_FORCEINLINE_FUNCTION double rate(int v, long o) const {
+    const long a = v * st.sv + o;
     double d = 0.0;
-    if (inv_dx != 0.0) d += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * inv_dx;
-    if (inv_dy != 0.0) d += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * inv_dy;
-    if (inv_dz != 0.0) d += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * inv_dz;
+    if constexpr ((Active & 1) != 0) d += (Fx[a + 1] - Fx[a]) * inv_dx;
+    if constexpr ((Active & 2) != 0) d += (Fy[a + st.sj] - Fy[a]) * inv_dy;
+    if constexpr ((Active & 4) != 0) d += (Fz[a + st.sk] - Fz[a]) * inv_dz;
     return -d;
   }
-  KOKKOS_INLINE_FUNCTION double stage(int v, int k, int j, int i, double m) const {
+  KOKKOS_FORCEINLINE_FUNCTION double stage(int v, long o, double m) const {
+    const long a = v * st.sv + o;
     if constexpr (First) {
-      M0(v, k, j, i) = m;
-      return U(v, k, j, i) + mu_tilde * tau * m;
+      M0[a] = m;
+      return U[a] + mu_tilde * tau * m;
     } else {
-      return mu * U(v, k, j, i) + nu * Yp(v, k, j, i) + (1.0 - mu - nu) * Y0(v, k, j, i) +
-             tau * (mu_tilde * m + gamma_tilde * M0(v, k, j, i));
+      return mu * U[a] + nu * Yp[a] + (1.0 - mu - nu) * Y0[a] + tau * (mu_tilde * m + gamma_tilde * M0[a]);
     }
   }
 
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
-    const double n = U(IDN, k, j, i);
-    const double mx = stage(IMX, k, j, i, rate(IMX, k, j, i)), my = stage(IMY, k, j, i, rate(IMY, k, j, i)),
-                 mz = stage(IMZ, k, j, i, rate(IMZ, k, j, i));
-    double E = stage(IEN, k, j, i, rate(IEN, k, j, i));
+  // The cell at offset o; what it adds to the three sums is returned, not added, so that a row can
+  // sum them in order after its vectorised loop.
+  KOKKOS_FORCEINLINE_FUNCTION void update(long o, double& flagged, double& T_cell, double& energy) const {
+    const long sv = st.sv;
+    const double n = U[IDN * sv + o];
+    const double mx = stage(IMX, o, rate(IMX, o)), my = stage(IMY, o, rate(IMY, o)), mz = stage(IMZ, o, rate(IMZ, o));
+    double E = stage(IEN, o, rate(IEN, o));
     // A non-finite candidate is not written (the driver retakes the step). n > 0 is unchanged.
     const double inv_n = 1.0 / n;
     const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
     const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
     const double eint = E - ekin;
     const bool ok = is_finite(eint) && is_finite(ekin);
-    flagged += ok ? 0.0 : 1.0;
+    flagged = ok ? 0.0 : 1.0;
     // The temperature floor, counted: it also catches an internal energy <= 0, which a cell near
     // T = 0 can reach at any dt (the stress work through its faces and the change of its own
     // kinetic energy balance only to O(dt)); retaking the step would not help there.
     const double T_raw = eint * (2.0 / 3.0) * inv_n;
     const bool floor = ok && !(T_raw >= T_floor);
     const double E_floor = ekin + 1.5 * n * T_floor;
-    T_cells += floor ? 1.0 : 0.0;
-    energy += floor ? (E_floor - E) * vol : 0.0;
+    T_cell = floor ? 1.0 : 0.0;
+    energy = floor ? (E_floor - E) * vol : 0.0;
     E = floor ? E_floor : E;
     const double T = floor ? T_floor : T_raw;
     // Y_j is written over Y_{j-2} (Fields::Y_prev), which no later stage needs; the caller then
     // swaps the two arrays' roles (rkl2_rotate), so no copy of Y_{j-1} is made.
-    Yp(IDN, k, j, i) = n;
-    Yp(IMX, k, j, i) = ok ? mx : U(IMX, k, j, i);
-    Yp(IMY, k, j, i) = ok ? my : U(IMY, k, j, i);
-    Yp(IMZ, k, j, i) = ok ? mz : U(IMZ, k, j, i);
-    Yp(IEN, k, j, i) = ok ? E : U(IEN, k, j, i);
+    Yp[IDN * sv + o] = n;
+    Yp[IMX * sv + o] = ok ? mx : U[IMX * sv + o];
+    Yp[IMY * sv + o] = ok ? my : U[IMY * sv + o];
+    Yp[IMZ * sv + o] = ok ? mz : U[IMZ * sv + o];
+    Yp[IEN * sv + o] = ok ? E : U[IEN * sv + o];
     // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too.
-    W(PVX, k, j, i) = ok ? ux : W(PVX, k, j, i);
-    W(PVY, k, j, i) = ok ? uy : W(PVY, k, j, i);
-    W(PVZ, k, j, i) = ok ? uz : W(PVZ, k, j, i);
-    rescale_to_temperature<true>(W, k, j, i, ok ? T : W(PT, k, j, i));
+    W[PVX * sv + o] = ok ? ux : W[PVX * sv + o];
+    W[PVY * sv + o] = ok ? uy : W[PVY * sv + o];
+    W[PVZ * sv + o] = ok ? uz : W[PVZ * sv + o];
+    rescale_to_temperature<true>(W, sv, o, ok ? T : W[PT * sv + o]);
+  }
+
+  // Device backends: one cell per thread.
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
+    double a, b, c;
+    update(st.cell(k, j, i), a, b, c);
+    flagged += a;
+    T_cells += b;
+    energy += c;
+  }
+
+  // Host backends: a row in chunks, each a vectorised loop over its cells and then the sums in
+  // the cells' order (the same sums, bit for bit, as one cell at a time).
+  KOKKOS_INLINE_FUNCTION void row(int k, int j, int i0, int i1, double& flagged, double& T_cells,
+                                  double& energy) const {
+    const Rkl2Stage self = *this;  // the stores cannot alias a local copy: its members stay in registers
+    const long o0 = st.cell(k, j, 0);
+    constexpr int kChunk = 64;
+    double sa = 0, sb = 0, sc = 0;
+    for (int c0 = i0; c0 < i1; c0 += kChunk) {
+      const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
+      double a[kChunk], b[kChunk], c[kChunk];
+      GRANHYDRO_IVDEP
+      for (int i = c0; i < c1; ++i) self.update(o0 + i, a[i - c0], b[i - c0], c[i - c0]);
+      for (int i = 0; i < c1 - c0; ++i) {
+        sa += a[i];
+        sb += b[i];
+        sc += c[i];
+      }
+    }
+    flagged += sa;
+    T_cells += sb;
+    energy += sc;
   }
 };
 
-template <bool First>
+template <bool First, int Active>
 Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
   const Grid& gr = f.grid;
-  const Rkl2Stage<First> k{f.U,
-                           f.U0,
-                           f.Y_prev,
-                           f.M0,
-                           f.F[0],
-                           f.F[1],
-                           f.F[2],
-                           f.W,
-                           gr.active(0) ? 1.0 / gr.dx : 0.0,
-                           gr.active(1) ? 1.0 / gr.dy : 0.0,
-                           gr.active(2) ? 1.0 / gr.dz : 0.0,
-                           tau,
-                           c.mu,
-                           c.nu,
-                           c.mu_tilde,
-                           c.gamma_tilde,
-                           T_floor,
-                           gr.cell_volume()};
+  const double* none = nullptr;
+  const Rkl2Stage<First, Active> k{f.U.data(),
+                                   f.U0.data(),
+                                   gr.active(0) ? f.F[0].data() : none,
+                                   gr.active(1) ? f.F[1].data() : none,
+                                   gr.active(2) ? f.F[2].data() : none,
+                                   f.Y_prev.data(),
+                                   f.M0.data(),
+                                   f.W.data(),
+                                   Strides::of(f.U),
+                                   gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                   gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                   gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                   tau,
+                                   c.mu,
+                                   c.nu,
+                                   c.mu_tilde,
+                                   c.gamma_tilde,
+                                   T_floor,
+                                   gr.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_cell("rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
+  sum3_each_row("rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
+  return r;
+}
+
+template <bool First>
+Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
+  Rkl2StageReport r;
+  with_active_mask(f.grid, [&](auto mask) { r = launch_stage<First, decltype(mask)::value>(f, c, tau, T_floor); });
   return r;
 }
 

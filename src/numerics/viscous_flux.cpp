@@ -3,8 +3,8 @@
 
 #include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/loops.hpp"
+#include "granhydro/mesh/row_pointers.hpp"
 #include "granhydro/numerics/flux.hpp"
-#include "granhydro/numerics/stencil.hpp"
 
 namespace granhydro {
 namespace {
@@ -18,52 +18,65 @@ namespace {
 // wall rules (boundary/wall_faces.hpp) are applied on the wall faces. Within an RKL2 half step
 // W(PDUF) keeps its value from the half step's start while n is fixed, so -dufour grad n is a
 // fixed flux there (numerics/super_time_step.hpp says why).
-template <int D, bool DensityHeat>
+// On the raw offsets of mesh/row_pointers.hpp, so that a host row of faces vectorises; Active:
+// the active directions, so that an inactive transverse derivative is no branch but a zero; Add:
+// onto the inviscid flux (the unsplit step), or the whole flux (a parabolic sub-step). (A runtime
+// choice there is a conditional load, which keeps gcc from vectorising the row.)
+template <int D, bool DensityHeat, int Active, bool Add>
 struct ViscousFlux {
-  Array4 W, F;
-  Box faces;
+  const double* W;
+  double* F;
+  Strides st;
   double inv_dx[3];    // 1/spacing, 0 for an inactive direction
   InelasticWall sink;  // the inelastic wall's energy sink (off: adiabatic)
   WallFaces walls;     // the plate's and the ceiling's face (boundary/wall_faces.hpp)
   Granular g;
-  bool add;   // onto the inviscid flux (unsplit), or the whole flux (parabolic sub-step)
   bool pull;  // walls.viscous_pull: skip the wall's only-pushes rule (sensitivity tests only)
 
-  KOKKOS_INLINE_FUNCTION double grad(int v, int k, int j, int i, int t) const {
-    // d W(v)/dx_t at the face
-    if (t == D) return (W(v, k, j, i) - at<D>(W, v, k, j, i, -1)) * inv_dx[D];
-    if (inv_dx[t] == 0.0) return 0.0;
-    const int di = t == 0, dj = t == 1, dk = t == 2;
-    const int ai = i - (D == 0), aj = j - (D == 1), ak = k - (D == 2);  // cell a
-    const double db = W(v, k + dk, j + dj, i + di) - W(v, k - dk, j - dj, i - di);
-    const double da = W(v, ak + dk, aj + dj, ai + di) - W(v, ak - dk, aj - dj, ai - di);
+  // d W(v)/dx_t at the face of the cell at offset o
+  KOKKOS_FORCEINLINE_FUNCTION double grad(int v, long o, int t) const {
+    const long a = v * st.sv + o, sd = st.along(D);
+    if (t == D) return (W[a] - W[a - sd]) * inv_dx[D];
+    if ((Active >> t & 1) == 0) return 0.0;
+    const long s = st.along(t);
+    const double db = W[a + s] - W[a - s];
+    const double da = W[a - sd + s] - W[a - sd - s];
     return 0.25 * (da + db) * inv_dx[t];
   }
+  // the mean of the two cells of the face
+  KOKKOS_FORCEINLINE_FUNCTION double mean(int v, long o) const {
+    const long a = v * st.sv + o;
+    return 0.5 * (W[a] + W[a - st.along(D)]);
+  }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
-    const double mu = 0.5 * (W(PMU, k, j, i) + at<D>(W, PMU, k, j, i, -1));
-    const double lam = 0.5 * (W(PLAM, k, j, i) + at<D>(W, PLAM, k, j, i, -1));
-    const double kap = 0.5 * (W(PKAP, k, j, i) + at<D>(W, PKAP, k, j, i, -1));
+  // The face below the cell at offset o (row k); Wall: k is the plate's or the ceiling's face.
+  template <bool Wall>
+  KOKKOS_FORCEINLINE_FUNCTION void face(const int k, const long o) const {
+    const long sv = st.sv, sd = st.along(D);
+    const double mu = mean(PMU, o), lam = mean(PLAM, o), kap = mean(PKAP, o);
     double du[3][3];  // du[m][t] = d u_m / d x_t
-    for (int m = 0; m < 3; ++m)
-      for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, k, j, i, t);
+    GRANHYDRO_UNROLL
+    for (int m = 0; m < 3; ++m) {
+      GRANHYDRO_UNROLL
+      for (int t = 0; t < 3; ++t) du[m][t] = grad(PVX + m, o, t);
+    }
     const double div = du[0][0] + du[1][1] + du[2][2];
     double energy = 0.0;
-    const bool wall = D == 2 && walls.at(k);
     // A parabolic sub-step finds the inviscid wall flux of its state at the wall faces
     // (inviscid_wall_flux): the bound of the wall rule below. Everything else starts from zero.
-    const double inviscid_wall = !add && wall ? F(IMZ, k, j, i) : 0.0;
-    if (!add) {
-      for (int v = 0; v < kNCons; ++v) F(v, k, j, i) = 0.0;
-    }
+    const double inviscid_wall = !Add && Wall ? F[IMZ * sv + o] : 0.0;
+    double flux[kNCons];
+    GRANHYDRO_UNROLL
+    for (int v = 0; v < kNCons; ++v) flux[v] = Add ? F[v * sv + o] : 0.0;
+    GRANHYDRO_UNROLL
     for (int m = 0; m < 3; ++m) {
       double tau = mu * (du[D][m] + du[m][D]);
       if (m == D) tau += (lam - (2.0 / 3.0) * mu) * div;
-      const double u_face = 0.5 * (W(PVX + m, k, j, i) + at<D>(W, PVX + m, k, j, i, -1));
-      F(IMX + m, k, j, i) -= tau;
+      const double u_face = mean(PVX + m, o);
+      flux[IMX + m] -= tau;
       energy -= tau * u_face;
     }
-    double q = -kap * grad(PT, k, j, i, D);
+    double q = -kap * grad(PT, o, D);
     if constexpr (DensityHeat) {
       // An adiabatic wall carries no heat at all, the density-gradient part included (the mirrored
       // ghosts make grad n zero there already; written out, as the stress work below).
@@ -72,43 +85,78 @@ struct ViscousFlux {
       // cell, and an arithmetic mean lets the energy it receives raise its own coefficient
       // (runaway heating of a cell with no heat capacity); the harmonic mean stays below twice
       // the smaller of the two (docs/numerics.md).
-      const double da = at<D>(W, PDUF, k, j, i, -1), db = W(PDUF, k, j, i);
+      const double da = W[PDUF * sv + o - sd], db = W[PDUF * sv + o];
       const double duf = da + db > 0.0 ? 2.0 * da * db / (da + db) : 0.0;
-      if (!wall) q -= duf * grad(PN, k, j, i, D);
+      if (!Wall) q -= duf * grad(PN, o, D);
     }
-    if (wall) {
+    if constexpr (Wall) {
       // The wall only pushes and does no work (boundary/wall_faces.hpp): the total normal momentum
       // flux (the inviscid wall pressure plus the viscous normal stress -(lambda + 4mu/3) du_z/dz)
       // is clipped at >= 0, and no stress-work flux goes through it (the mirrored ghosts make it
       // zero already; written out so the clip cannot change it).
-      if (!pull) F(IMZ, k, j, i) = wall_viscous_normal_flux(inviscid_wall, F(IMZ, k, j, i));
+      if (!pull) flux[IMZ] = wall_viscous_normal_flux(inviscid_wall, flux[IMZ]);
       energy = 0.0;
       if (sink.on) {
-        const int kin = k == walls.plate ? k : k - 1;
-        const double out = sink.energy_flux(g, W(PN, kin, j, i), W(PT, kin, j, i));
+        const long in = k == walls.plate ? o : o - sd;  // the cell inside
+        const double out = sink.energy_flux(g, W[PN * sv + in], W[PT * sv + in]);
         q = k == walls.plate ? -out : out;
       }
     }
-    F(IEN, k, j, i) += energy + q;
+    flux[IEN] += energy + q;
+    GRANHYDRO_UNROLL
+    for (int v = 0; v < kNCons; ++v) F[v * sv + o] = flux[v];
+  }
+
+  // Device backends: one face per thread.
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i) const {
+    if (D == 2 && walls.at(k))
+      face<true>(k, st.cell(k, j, i));
+    else
+      face<false>(k, st.cell(k, j, i));
+  }
+
+  // Host backends: a row of faces, vectorised (each face writes only its own fluxes); a wall row
+  // (z, k fixed along it) with the wall rules.
+  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1) const {
+    const ViscousFlux self = *this;  // the stores cannot alias a local copy: its members stay in registers
+    const long o0 = st.cell(k, j, 0);
+    if (D == 2 && walls.at(k)) {
+      for (int i = i0; i < i1; ++i) self.template face<true>(k, o0 + i);
+      return;
+    }
+    GRANHYDRO_IVDEP
+    for (int i = i0; i < i1; ++i) self.template face<false>(k, o0 + i);
   }
 };
 
-template <int D, bool DensityHeat>
+template <int D, bool DensityHeat, int Active, bool Add>
 void launch_viscous(const Fields& f, const FluxParams& p, const Box& faces) {
   const Grid& gr = f.grid;
   const bool walls = D == 2 && p.z_walls;
-  ViscousFlux<D, DensityHeat> k{
-      f.W,
-      f.F[D],
-      faces,
+  const ViscousFlux<D, DensityHeat, Active, Add> k{
+      f.W.data(),
+      f.F[D].data(),
+      Strides::of(f.W),
       {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
       InelasticWall::of(p.walls, walls),
       walls ? WallFaces::of(gr, true) : WallFaces{},
       p.granular,
-      p.add_to_inviscid,
       p.walls.viscous_pull};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
-  for_each_cell(names[D], k.faces, k);
+  for_each_row(names[D], faces, k);
+}
+
+template <int D, bool DensityHeat>
+void launch_viscous(const Fields& f, const FluxParams& p, const Box& faces) {
+  with_active_mask(f.grid, [&](auto mask) {
+    constexpr int m = decltype(mask)::value;
+    if constexpr ((m >> D & 1) != 0) {
+      if (p.add_to_inviscid)
+        launch_viscous<D, DensityHeat, m, true>(f, p, faces);
+      else
+        launch_viscous<D, DensityHeat, m, false>(f, p, faces);
+    }
+  });
 }
 
 template <bool DensityHeat>

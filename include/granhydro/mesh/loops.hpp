@@ -159,4 +159,30 @@ void sum3_each_cell(const char* name, const Box& box, const Kernel& kernel, doub
     Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
 }
 
+// The same for a kernel that also provides row(k, j, i0, i1, a, b, c) on host backends (a whole
+// row from row pointers, vectorised); device backends call cell(k, j, i, a, b, c).
+template <class Kernel>
+struct Sum3Rows {
+  Kernel kernel;
+  Box box;
+  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& a, double& b, double& c) const {
+    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+    kernel.row(k, j, box.i0, box.i0 + box.ni, a, b, c);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& a, double& b, double& c) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    kernel.cell(k, j, i, a, b, c);
+  }
+};
+
+template <class Kernel>
+void sum3_each_row(const char* name, const Box& box, const Kernel& kernel, double& a, double& b, double& c) {
+  const Sum3Rows<Kernel> walk{kernel, box};
+  if constexpr (kHostLoops)
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), walk, a, b, c);
+  else
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
+}
+
 }  // namespace granhydro

@@ -1,0 +1,198 @@
+// The vectorised parabolic kernels (numerics/viscous_flux.cpp, numerics/super_time_step.cpp: row
+// pointers, the active directions and the flux mode as template arguments) against the kernels
+// they replaced (reference_parabolic.hpp), on the same developed states of a shaken layer: every
+// face flux, every stage value, every primitive and the stage's sums identical, byte for byte.
+// 3D, quasi-2D and a column; both closures; the adiabatic and the inelastic wall; the flux added
+// onto the inviscid one and on its own; stage 1 and a later stage, with a floored cell and a
+// non-finite one among them.
+#include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "granhydro/driver/simulation.hpp"
+#include "granhydro/mesh/loops.hpp"
+#include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
+#include "reference_parabolic.hpp"
+
+namespace {
+using namespace granhydro;
+
+struct Case {
+  const char* name;
+  int nx, ny, nz;
+  TransportClosure closure;
+  WallThermal thermal;
+};
+
+SimConfig layer(const Case& c) {
+  SimConfig s;
+  // Delta = 0.7 sigma: a spacing of 1 would hide a reordered product with 1/dx
+  s.grid = GridConfig{c.nx, c.ny, c.nz, 0.7 * c.nx, 0.7 * c.ny, 0.7 * c.nz, false};
+  s.granular.closure = c.closure;
+  s.walls.thermal = c.thermal;
+  s.walls.slip = WallSlip::no_slip;  // tangential stress at the walls too
+  s.init.perturbation = 0.2;
+  return s;
+}
+
+std::vector<double> host(const Array4& a) {
+  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  return std::vector<double>(m.data(), m.data() + m.size());
+}
+
+void copy(const Array4& to, const Array4& from) { Kokkos::deep_copy(to, from); }
+
+// The arrays a kernel reads and writes, as a second set: the reference runs on these.
+Fields twin(const Fields& f) {
+  Fields g(f.grid, true);
+  copy(g.U, f.U);
+  copy(g.U0, f.U0);
+  copy(g.W, f.W);
+  copy(g.Y_prev, f.Y_prev);
+  copy(g.M0, f.M0);
+  for (int d = 0; d < 3; ++d)
+    if (f.grid.active(d)) copy(g.F[d], f.F[d]);
+  return g;
+}
+
+void expect_same_bytes(const Array4& a, const Array4& b, const std::string& what) {
+  const std::vector<double> x = host(a), y = host(b);
+  ASSERT_EQ(x.size(), y.size()) << what;
+  long differ = 0, first = -1;
+  for (std::size_t n = 0; n < x.size(); ++n)
+    if (std::memcmp(&x[n], &y[n], sizeof(double)) != 0) {
+      if (first < 0) first = long(n);
+      ++differ;
+    }
+  EXPECT_EQ(differ, 0) << what << ": " << differ << " elements differ, the first at " << first << " ("
+                       << (first >= 0 ? x[first] : 0) << " against " << (first >= 0 ? y[first] : 0) << ")";
+}
+
+template <int D, bool DensityHeat>
+void reference_viscous(const Fields& g, const FluxParams& p) {
+  const Grid& gr = g.grid;
+  const bool walls = D == 2 && p.z_walls;
+  const reference::ViscousFlux<D, DensityHeat> k{
+      g.W,
+      g.F[D],
+      gr.faces(D),
+      {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
+      InelasticWall::of(p.walls, walls),
+      walls ? WallFaces::of(gr, true) : WallFaces{},
+      p.granular,
+      p.add_to_inviscid,
+      p.walls.viscous_pull};
+  for_each_cell("reference_viscous_flux", k.faces, k);
+}
+
+template <bool DensityHeat>
+void reference_viscous(const Fields& g, int d, const FluxParams& p) {
+  if (d == 0) reference_viscous<0, DensityHeat>(g, p);
+  if (d == 1) reference_viscous<1, DensityHeat>(g, p);
+  if (d == 2) reference_viscous<2, DensityHeat>(g, p);
+}
+
+template <bool First>
+Rkl2StageReport reference_stage(const Fields& g, int s, int j, double tau, double T_floor) {
+  const Grid& gr = g.grid;
+  const Rkl2Coefficients c = rkl2_coefficients(s, j);
+  const reference::Rkl2Stage<First> k{g.U,
+                                      g.U0,
+                                      g.Y_prev,
+                                      g.M0,
+                                      g.F[0],
+                                      g.F[1],
+                                      g.F[2],
+                                      g.W,
+                                      gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                      gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                      gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                      tau,
+                                      c.mu,
+                                      c.nu,
+                                      c.mu_tilde,
+                                      c.gamma_tilde,
+                                      T_floor,
+                                      gr.cell_volume()};
+  Rkl2StageReport r;
+  sum3_each_cell("reference_rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
+  return r;
+}
+
+// One interior cell's conserved variable set to a value (host round trip; tests only).
+void set_cell(const Array4& U, int v, int k, int j, int i, double value) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U);
+  h(v, k, j, i) = value;
+  Kokkos::deep_copy(U, h);
+}
+
+class ParabolicKernels : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ParabolicKernels, MatchTheCellByCellKernelsByteForByte) {
+  const Case c = GetParam();
+  Simulation sim(layer(c));
+  sim.advance_steps(40);  // the layer has fallen onto the plate and been kicked: every gradient is nonzero
+  const Fields& f = sim.fields();
+  const Grid& gr = f.grid;
+  // Three different states for Y_{j-1} (U), Y_0 (U0) and Y_{j-2} (Y_prev).
+  copy(f.U0, f.U);
+  sim.advance_steps(1);
+  copy(f.Y_prev, f.U);
+  sim.advance_steps(1);
+  const SimConfig& cfg = sim.config();
+  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, cfg.walls,
+               true,         sim.plate().g_eff(sim.time())};
+  const bool dufour = Granular(cfg.granular).has_density_heat_flux();
+
+  for (const bool add : {true, false}) {
+    p.add_to_inviscid = add;
+    for (int d = 0; d < 3; ++d) {
+      if (!gr.active(d)) continue;
+      inviscid_flux(f, d, p);  // a realistic flux to add onto (and, at the walls, the bound of the clip)
+      const Fields g = twin(f);
+      viscous_flux(f, d, p);
+      if (dufour)
+        reference_viscous<true>(g, d, p);
+      else
+        reference_viscous<false>(g, d, p);
+      expect_same_bytes(f.F[d], g.F[d], std::string("viscous flux along ") + char('x' + d) + (add ? ", added" : ""));
+    }
+  }
+  // The stages read the last fluxes (the parabolic sub-step's: add = false).
+  // A cell at rest with no internal energy (the floor), and one with a non-finite momentum.
+  const int k0 = gr.gz + gr.nz / 2, j0 = gr.gy, i0 = gr.gx;
+  set_cell(f.U, IEN, k0, j0, i0, 0.0);
+  set_cell(f.U, IMX, k0 + 1, j0, i0, 0.0 / 0.0);
+  const double tau = 0.5 * sim.last_dt(), T_floor = cfg.floors.T_floor;
+  const int s = 9;
+  for (const int j : {1, 2, 6}) {
+    const Fields g = twin(f);
+    const Rkl2StageReport a = rkl2_stage(f, s, j, tau, T_floor);
+    const Rkl2StageReport b =
+        j == 1 ? reference_stage<true>(g, s, j, tau, T_floor) : reference_stage<false>(g, s, j, tau, T_floor);
+    const std::string at = "stage " + std::to_string(j);
+    expect_same_bytes(f.Y_prev, g.Y_prev, at + ": Y_j");
+    expect_same_bytes(f.W, g.W, at + ": primitives");
+    expect_same_bytes(f.M0, g.M0, at + ": M(Y_0)");
+    EXPECT_EQ(a.inadmissible, 1.0) << at;
+    EXPECT_EQ(a.inadmissible, b.inadmissible) << at;
+    EXPECT_GE(a.T_floor_cells, 1.0) << at;
+    EXPECT_EQ(a.T_floor_cells, b.T_floor_cells) << at;
+    EXPECT_EQ(std::memcmp(&a.energy_added, &b.energy_added, sizeof(double)), 0) << at;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Layers, ParabolicKernels,
+    ::testing::Values(Case{"box3d", 12, 6, 24, TransportClosure::jenkins_richman, WallThermal::adiabatic},
+                      Case{"slice", 40, 1, 24, TransportClosure::jenkins_richman, WallThermal::inelastic},
+                      Case{"column", 1, 1, 40, TransportClosure::jenkins_richman, WallThermal::adiabatic},
+                      Case{"slice_garzo_dufty", 40, 1, 24, TransportClosure::garzo_dufty, WallThermal::inelastic},
+                      Case{"box3d_garzo_dufty", 12, 6, 24, TransportClosure::garzo_dufty, WallThermal::adiabatic}),
+    [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+}  // namespace
