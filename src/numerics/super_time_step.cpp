@@ -70,20 +70,7 @@ namespace {
 // evaluation. Within the RKL2 stages (FreezeDufour) PDUF keeps the value of the half step's start:
 // -dufour grad n is then a fixed flux of that half step (n is fixed too), a source the parabolic
 // operator is stepped around, not a part of it (super_time_step.hpp).
-template <bool FreezeDufour>
-KOKKOS_INLINE_FUNCTION void rescale_to_temperature(const Array4& W, int k, int j, int i, double T) {
-  const double ratio = T / W(PT, k, j, i), root = kmath::sqrt(ratio);
-  W(PT, k, j, i) = T;
-  W(PP, k, j, i) *= ratio;
-  W(PC, k, j, i) *= root;
-  W(PMU, k, j, i) *= root;
-  W(PLAM, k, j, i) *= root;
-  W(PKAP, k, j, i) *= root;
-  W(PGAM, k, j, i) *= ratio * root;
-  if constexpr (!FreezeDufour) W(PDUF, k, j, i) *= ratio * root;
-}
-
-// The same on the raw offsets (mesh/row_pointers.hpp): variable v of the cell at o is W[v*sv + o].
+// On the raw offsets (mesh/row_pointers.hpp): variable v of the cell at o is W[v*sv + o].
 template <bool FreezeDufour>
 KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long o, double T) {
   const double ratio = T / W[PT * sv + o], root = kmath::sqrt(ratio);
@@ -236,22 +223,54 @@ Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double 
   return r;
 }
 
+// On the raw offsets of mesh/row_pointers.hpp, as the stage, so that a host row vectorises.
 struct Cooling {
-  Array4 U, W;
+  double *U, *W;
+  Strides st;
   double tau, T_floor, vol;
 
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+  // The cell at offset o; what it adds to the sums is returned (a row sums them in order).
+  KOKKOS_FORCEINLINE_FUNCTION void update(long o, double& T_cell, double& energy) const {
+    const long sv = st.sv;
     // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T); W is
     // the cell's (T >= T_floor > 0)
-    const double n = W(PN, k, j, i), T = W(PT, k, j, i), gam = W(PGAM, k, j, i);
+    const double n = W[PN * sv + o], T = W[PT * sv + o], gam = W[PGAM * sv + o];
     const double s = 1.0 + gam * tau / (3.0 * n * T);
     const double T_cool = T / (s * s);
     const bool floor = !(T_cool >= T_floor);
     const double T_new = floor ? T_floor : T_cool;
-    T_cells += floor ? 1.0 : 0.0;
-    energy += floor ? 1.5 * n * (T_floor - T_cool) * vol : 0.0;
-    U(IEN, k, j, i) += 1.5 * n * (T_new - T);
-    rescale_to_temperature<false>(W, k, j, i, T_new);
+    T_cell = floor ? 1.0 : 0.0;
+    energy = floor ? 1.5 * n * (T_floor - T_cool) * vol : 0.0;
+    U[IEN * sv + o] += 1.5 * n * (T_new - T);
+    rescale_to_temperature<false>(W, sv, o, T_new);
+  }
+
+  // Device backends: one cell per thread.
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+    double a, b;
+    update(st.cell(k, j, i), a, b);
+    T_cells += a;
+    energy += b;
+  }
+
+  // Host backends: a row in vectorised chunks, then the sums in the cells' order.
+  KOKKOS_INLINE_FUNCTION void row(int k, int j, int i0, int i1, double& T_cells, double& energy, double&) const {
+    const Cooling self = *this;  // the stores cannot alias a local copy: its members stay in registers
+    const long o0 = st.cell(k, j, 0);
+    constexpr int kChunk = 64;
+    double sa = 0, sb = 0;
+    for (int c0 = i0; c0 < i1; c0 += kChunk) {
+      const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
+      double a[kChunk], b[kChunk];
+      GRANHYDRO_IVDEP
+      for (int i = c0; i < c1; ++i) self.update(o0 + i, a[i - c0], b[i - c0]);
+      for (int i = 0; i < c1 - c0; ++i) {
+        sa += a[i];
+        sb += b[i];
+      }
+    }
+    T_cells += sa;
+    energy += sb;
   }
 };
 
@@ -265,9 +284,9 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 
 Rkl2StageReport collisional_cooling(const Fields& f, double tau, double T_floor) {
-  const Cooling k{f.U, f.W, tau, T_floor, f.grid.cell_volume()};
+  const Cooling k{f.U.data(), f.W.data(), Strides::of(f.U), tau, T_floor, f.grid.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_cell("collisional_cooling", f.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
+  sum3_each_row("collisional_cooling", f.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
   return r;
 }
 

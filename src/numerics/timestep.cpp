@@ -1,7 +1,12 @@
 #include "granhydro/numerics/timestep.hpp"
 
+#include "granhydro/mesh/loops.hpp"
+
 namespace granhydro {
 namespace {
+
+// No limit from this cell: Min's identity, the value a reduction that nothing entered returns.
+constexpr double kHuge = Kokkos::reduction_identity<double>::min();
 
 struct Limits {
   Array4 W;
@@ -22,31 +27,65 @@ struct Limits {
     return s;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
-                                         double& ry, double& rz) const {
-    int k, j, i;
-    box.index(id, k, j, i);
+  // The limits of the cell (k, j, i), each as the value it offers its reduction.
+  KOKKOS_FORCEINLINE_FUNCTION void cell(int k, int j, int i, double& ac, double& vis, double& th, double& co,
+                                        double& rx, double& ry, double& rz) const {
     const double n = W(PN, k, j, i), c = W(PC, k, j, i), T = W(PT, k, j, i);
     const double ax = (dabs(W(PVX, k, j, i)) + c) * idx, ay = (dabs(W(PVY, k, j, i)) + c) * idy,
                  az = (dabs(W(PVZ, k, j, i)) + c) * idz;
-    ac = dmin(ac, 1.0 / (ax + ay + az));
-    rx = dmax(rx, ax);
-    ry = dmax(ry, ay);
-    rz = dmax(rz, az);
+    ac = 1.0 / (ax + ay + az);
+    rx = ax;
+    ry = ay;
+    rz = az;
+    vis = kHuge;
+    th = kHuge;
+    co = kHuge;
     if (transport && faces) {
       // Forward Euler is stable for dt <= 1 / diagonal: 1/(2 D sum 1/dx^2) on a uniform state.
       const double dv = (4.0 / 3.0) * face_sum(PMU, k, j, i) + face_sum(PLAM, k, j, i);
-      vis = dmin(vis, n / dv);
-      th = dmin(th, 1.5 * n / face_sum(PKAP, k, j, i));
+      vis = n / dv;
+      th = 1.5 * n / face_sum(PKAP, k, j, i);
     } else if (transport) {
       const double Dv = ((4.0 / 3.0) * W(PMU, k, j, i) + W(PLAM, k, j, i)) / n;
       const double Dt = 2.0 * W(PKAP, k, j, i) / (3.0 * n);
-      vis = dmin(vis, 1.0 / (2.0 * Dv * sum_idx2));
-      th = dmin(th, 1.0 / (2.0 * Dt * sum_idx2));
+      vis = 1.0 / (2.0 * Dv * sum_idx2);
+      th = 1.0 / (2.0 * Dt * sum_idx2);
     }
     if (loss && !faces) {
       const double gam = W(PGAM, k, j, i);
-      if (gam > 0.0) co = dmin(co, 1.5 * n * T / gam);
+      if (gam > 0.0) co = 1.5 * n * T / gam;
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void fold(double& ac, double& vis, double& th, double& co, double& rx, double& ry, double& rz,
+                                   const double v[7]) const {
+    ac = dmin(ac, v[0]);
+    vis = dmin(vis, v[1]);
+    th = dmin(th, v[2]);
+    co = dmin(co, v[3]);
+    rx = dmax(rx, v[4]);
+    ry = dmax(ry, v[5]);
+    rz = dmax(rz, v[6]);
+  }
+
+  // Host backends: one (k, j) row per index, so that no index is decoded per cell; device
+  // backends: one flat index per cell (coalesced), as in mesh/loops.hpp. The minima and maxima are
+  // folded in the cells' order (so the result is the cell-by-cell one, NaNs included).
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
+                                         double& ry, double& rz) const {
+    if constexpr (kHostLoops) {
+      const int r = int(id), j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
+      for (int i = box.i0; i < box.i0 + box.ni; ++i) {
+        double v[7];
+        cell(k, j, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+        fold(ac, vis, th, co, rx, ry, rz, v);
+      }
+    } else {
+      int k, j, i;
+      box.index(id, k, j, i);
+      double v[7];
+      cell(k, j, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+      fold(ac, vis, th, co, rx, ry, rz, v);
     }
   }
 };
@@ -60,7 +99,8 @@ StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool 
   Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, g};
   StepLimits s;
   double rx = 0, ry = 0, rz = 0;
-  Kokkos::parallel_reduce("step_limits", Policy(0, k.box.size()), k, Kokkos::Min<double>(s.acoustic),
+  const long n = kHostLoops ? long(k.box.nj) * k.box.nk : k.box.size();
+  Kokkos::parallel_reduce("step_limits", Policy(0, n), k, Kokkos::Min<double>(s.acoustic),
                           Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal),
                           Kokkos::Min<double>(s.cooling), Kokkos::Max<double>(rx), Kokkos::Max<double>(ry),
                           Kokkos::Max<double>(rz));

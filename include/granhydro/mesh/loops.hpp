@@ -129,6 +129,28 @@ double sum_each_cell(const char* name, const Box& b, const F& f) {
   return sum;
 }
 
+// The same for a kernel with operator()(k, j, i, double& sum) that also provides
+// row(k, j, i0, i1, double& sum) on host backends (a whole row from row pointers, vectorised).
+template <class F>
+struct RowsLoopSum {
+  F f;
+  Box b;
+  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& sum) const {
+    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
+    f.row(k, j, b.i0, b.i0 + b.ni, sum);
+  }
+};
+
+template <class F>
+double sum_each_row(const char* name, const Box& b, const F& f) {
+  double sum = 0;
+  if constexpr (kHostLoops)
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowsLoopSum<F>{f, b}, sum);
+  else
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoopSum<F>{f, b}, sum);
+  return sum;
+}
+
 // The same walk for a kernel with cell(k, j, i, a, b, c) that sums three things (the RKL2 stage:
 // cells left unwritten, floor hits, floor energy).
 template <class Kernel>

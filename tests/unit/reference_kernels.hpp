@@ -1,8 +1,8 @@
 #pragma once
-// The parabolic kernels as they were before the row-pointer rewrite (commit c881c3f,
-// src/numerics/viscous_flux.cpp and super_time_step.cpp): View-indexed, one cell at a time, with
-// runtime branches for the inactive directions. Kept as the reference the vectorised kernels must
-// match bit for bit (test_parabolic_kernels.cpp); not used by the solver.
+// The kernels as they were before the row-pointer rewrite of issue 21 (commit c881c3f:
+// src/numerics/viscous_flux.cpp, super_time_step.cpp, update.cpp, timestep.cpp): View-indexed, one
+// cell at a time, with runtime branches for the inactive directions. Kept as the reference the
+// vectorised kernels must match bit for bit (test_row_kernels.cpp); not used by the solver.
 #include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/positivity.hpp"
@@ -158,6 +158,111 @@ struct Rkl2Stage {
     W(PVY, k, j, i) = ok ? uy : W(PVY, k, j, i);
     W(PVZ, k, j, i) = ok ? uz : W(PVZ, k, j, i);
     rescale_to_temperature<true>(W, k, j, i, ok ? T : W(PT, k, j, i));
+  }
+};
+
+struct UpdateStage {
+  Array4 U, U0, W, Fx, Fy, Fz, flag;
+  Box box;
+  double dt, a, b, g_eff;
+  double idx, idy, idz;  // 1/spacing, 0 for an inactive direction
+  bool loss, centred_work;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& flagged) const {
+    double div[kNCons] = {0, 0, 0, 0, 0};
+    if (idx != 0.0)
+      for (int v = 0; v < kNCons; ++v) div[v] += (Fx(v, k, j, i + 1) - Fx(v, k, j, i)) * idx;
+    if (idy != 0.0)
+      for (int v = 0; v < kNCons; ++v) div[v] += (Fy(v, k, j + 1, i) - Fy(v, k, j, i)) * idy;
+    if (idz != 0.0)
+      for (int v = 0; v < kNCons; ++v) div[v] += (Fz(v, k + 1, j, i) - Fz(v, k, j, i)) * idz;
+    const double n = W(PN, k, j, i);
+    double S[kNCons] = {0, 0, 0, 0, 0};
+    S[IMZ] = -n * g_eff;
+    // The work -g m_z with the start-of-stage m_z (Heun's stages average it exactly), or with the
+    // time-centred (m_z + m_z^new)/2 (forward Euler; numerics/update.hpp says why).
+    const double mz = U(IMZ, k, j, i);
+    const double mz_work = centred_work ? mz + 0.5 * dt * (S[IMZ] - div[IMZ]) : mz;
+    S[IEN] = -mz_work * g_eff - (loss ? W(PGAM, k, j, i) : 0.0);
+    double u[kNCons];
+    for (int v = 0; v < kNCons; ++v) {
+      const double stage = U(v, k, j, i) + dt * (S[v] - div[v]);
+      u[v] = a == 0.0 ? stage : a * U0(v, k, j, i) + b * stage;
+    }
+    // Only an admissible candidate is written; the others keep their input and are flagged for
+    // the first-order fallback (numerics/positivity).
+    const bool ok = admissible(u);
+    if (ok)
+      for (int v = 0; v < kNCons; ++v) U(v, k, j, i) = u[v];
+    flag(0, k, j, i) = ok ? 0.0 : 1.0;
+    flagged += ok ? 0.0 : 1.0;
+  }
+};
+
+struct Limits {
+  Array4 W;
+  Box box;
+  double idx, idy, idz, sum_idx2;
+  bool transport, loss, faces;
+  Granular g;
+
+  // sum over the active directions of (c(-1/2) + c(+1/2)) / dx_d^2, with c at a face the mean of
+  // its two cells (what the flux kernels use): twice the diagonal of the discrete diffusion
+  // operator, by Gershgorin also a bound on its spectral radius up to a factor 2.
+  KOKKOS_INLINE_FUNCTION double face_sum(int v, int k, int j, int i) const {
+    const double c = W(v, k, j, i);
+    double s = 0.0;
+    if (idx != 0.0) s += (c + 0.5 * (W(v, k, j, i - 1) + W(v, k, j, i + 1))) * idx * idx;
+    if (idy != 0.0) s += (c + 0.5 * (W(v, k, j - 1, i) + W(v, k, j + 1, i))) * idy * idy;
+    if (idz != 0.0) s += (c + 0.5 * (W(v, k - 1, j, i) + W(v, k + 1, j, i))) * idz * idz;
+    return s;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
+                                         double& ry, double& rz) const {
+    int k, j, i;
+    box.index(id, k, j, i);
+    const double n = W(PN, k, j, i), c = W(PC, k, j, i), T = W(PT, k, j, i);
+    const double ax = (dabs(W(PVX, k, j, i)) + c) * idx, ay = (dabs(W(PVY, k, j, i)) + c) * idy,
+                 az = (dabs(W(PVZ, k, j, i)) + c) * idz;
+    ac = dmin(ac, 1.0 / (ax + ay + az));
+    rx = dmax(rx, ax);
+    ry = dmax(ry, ay);
+    rz = dmax(rz, az);
+    if (transport && faces) {
+      // Forward Euler is stable for dt <= 1 / diagonal: 1/(2 D sum 1/dx^2) on a uniform state.
+      const double dv = (4.0 / 3.0) * face_sum(PMU, k, j, i) + face_sum(PLAM, k, j, i);
+      vis = dmin(vis, n / dv);
+      th = dmin(th, 1.5 * n / face_sum(PKAP, k, j, i));
+    } else if (transport) {
+      const double Dv = ((4.0 / 3.0) * W(PMU, k, j, i) + W(PLAM, k, j, i)) / n;
+      const double Dt = 2.0 * W(PKAP, k, j, i) / (3.0 * n);
+      vis = dmin(vis, 1.0 / (2.0 * Dv * sum_idx2));
+      th = dmin(th, 1.0 / (2.0 * Dt * sum_idx2));
+    }
+    if (loss && !faces) {
+      const double gam = W(PGAM, k, j, i);
+      if (gam > 0.0) co = dmin(co, 1.5 * n * T / gam);
+    }
+  }
+};
+
+struct Cooling {
+  Array4 U, W;
+  double tau, T_floor, vol;
+
+  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+    // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T); W is
+    // the cell's (T >= T_floor > 0)
+    const double n = W(PN, k, j, i), T = W(PT, k, j, i), gam = W(PGAM, k, j, i);
+    const double s = 1.0 + gam * tau / (3.0 * n * T);
+    const double T_cool = T / (s * s);
+    const bool floor = !(T_cool >= T_floor);
+    const double T_new = floor ? T_floor : T_cool;
+    T_cells += floor ? 1.0 : 0.0;
+    energy += floor ? 1.5 * n * (T_floor - T_cool) * vol : 0.0;
+    U(IEN, k, j, i) += 1.5 * n * (T_new - T);
+    rescale_to_temperature<false>(W, k, j, i, T_new);
   }
 };
 

@@ -1,10 +1,11 @@
-// The vectorised parabolic kernels (numerics/viscous_flux.cpp, numerics/super_time_step.cpp: row
-// pointers, the active directions and the flux mode as template arguments) against the kernels
-// they replaced (reference_parabolic.hpp), on the same developed states of a shaken layer: every
-// face flux, every stage value, every primitive and the stage's sums identical, byte for byte.
-// 3D, quasi-2D and a column; both closures; the adiabatic and the inelastic wall; the flux added
-// onto the inviscid one and on its own; stage 1 and a later stage, with a floored cell and a
-// non-finite one among them.
+// The row-pointer kernels of issue 21 (numerics/viscous_flux.cpp, super_time_step.cpp, update.cpp,
+// timestep.cpp: row pointers, the active directions and the flux mode as template arguments)
+// against the kernels they replaced (reference_kernels.hpp), on the same developed states of a
+// shaken layer: every face flux, stage value, conserved value, primitive, limit and sum identical,
+// byte for byte. 3D, quasi-2D and a column; both closures; the adiabatic and the inelastic wall;
+// the viscous flux added onto the inviscid one and on its own; RKL2 stage 1 and later stages, with
+// a floored cell and a non-finite one among them; the update's Euler and RK2 stages with cells it
+// must refuse; the cooling with floored cells.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 
@@ -16,7 +17,9 @@
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/super_time_step.hpp"
-#include "reference_parabolic.hpp"
+#include "granhydro/numerics/timestep.hpp"
+#include "granhydro/numerics/update.hpp"
+#include "reference_kernels.hpp"
 
 namespace {
 using namespace granhydro;
@@ -54,6 +57,7 @@ Fields twin(const Fields& f) {
   copy(g.W, f.W);
   copy(g.Y_prev, f.Y_prev);
   copy(g.M0, f.M0);
+  copy(g.flag, f.flag);
   for (int d = 0; d < 3; ++d)
     if (f.grid.active(d)) copy(g.F[d], f.F[d]);
   return g;
@@ -123,6 +127,55 @@ Rkl2StageReport reference_stage(const Fields& g, int s, int j, double tau, doubl
   return r;
 }
 
+double reference_update(const Fields& g, const StageParams& p) {
+  const Grid& gr = g.grid;
+  const reference::UpdateStage k{g.U,
+                                 g.U0,
+                                 g.W,
+                                 g.F[0],
+                                 g.F[1],
+                                 g.F[2],
+                                 g.flag,
+                                 gr.interior(),
+                                 p.dt,
+                                 p.a,
+                                 p.b,
+                                 p.g_eff,
+                                 gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                 gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                 gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                 p.collisional_loss,
+                                 p.centred_work};
+  return sum_each_cell("reference_update_stage", k.box, k);
+}
+
+StepLimits reference_limits(const Fields& g, const Granular& gran, bool transport, bool loss, bool split) {
+  const Grid& gr = g.grid;
+  const double ix = gr.active(0) ? 1.0 / gr.dx : 0.0, iy = gr.active(1) ? 1.0 / gr.dy : 0.0,
+               iz = gr.active(2) ? 1.0 / gr.dz : 0.0;
+  const reference::Limits k{g.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, gran};
+  StepLimits s;
+  double rx = 0, ry = 0, rz = 0;
+  Kokkos::parallel_reduce("reference_step_limits", Policy(0, k.box.size()), k, Kokkos::Min<double>(s.acoustic),
+                          Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal),
+                          Kokkos::Min<double>(s.cooling), Kokkos::Max<double>(rx), Kokkos::Max<double>(ry),
+                          Kokkos::Max<double>(rz));
+  s.rate[0] = rx;
+  s.rate[1] = ry;
+  s.rate[2] = rz;
+  s.positivity = 1.0 / (rx + ry + rz);
+  return s;
+}
+
+Rkl2StageReport reference_cooling(const Fields& g, double tau, double T_floor) {
+  const reference::Cooling k{g.U, g.W, tau, T_floor, g.grid.cell_volume()};
+  Rkl2StageReport r;
+  sum3_each_cell("reference_cooling", g.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
+  return r;
+}
+
+bool same_bytes(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
 // One interior cell's conserved variable set to a value (host round trip; tests only).
 void set_cell(const Array4& U, int v, int k, int j, int i, double value) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U);
@@ -130,9 +183,9 @@ void set_cell(const Array4& U, int v, int k, int j, int i, double value) {
   Kokkos::deep_copy(U, h);
 }
 
-class ParabolicKernels : public ::testing::TestWithParam<Case> {};
+class RowKernels : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ParabolicKernels, MatchTheCellByCellKernelsByteForByte) {
+TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   const Case c = GetParam();
   Simulation sim(layer(c));
   sim.advance_steps(40);  // the layer has fallen onto the plate and been kicked: every gradient is nonzero
@@ -186,8 +239,70 @@ TEST_P(ParabolicKernels, MatchTheCellByCellKernelsByteForByte) {
   }
 }
 
+// The update stage (every integrator's), the step limits (both forms) and the exact cooling on the
+// same states, with the fluxes of an unsplit stage.
+TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
+  const Case c = GetParam();
+  Simulation sim(layer(c));
+  sim.advance_steps(40);
+  const Fields& f = sim.fields();
+  const Grid& gr = f.grid;
+  copy(f.U0, f.U);
+  sim.advance_steps(1);
+  const SimConfig& cfg = sim.config();
+  const Granular gran(cfg.granular);
+  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, cfg.walls,
+               true,         sim.plate().g_eff(sim.time())};
+  for (int d = 0; d < 3; ++d)
+    if (gr.active(d)) {
+      inviscid_flux(f, d, p);
+      viscous_flux(f, d, p);
+    }
+  // dt 0.05 of a step: every cell admissible; 2000 steps: many refused.
+  for (const double steps : {0.05, 2000.0})
+    for (const bool rk2 : {false, true})
+      for (const bool centred : {false, true}) {
+        const StageParams sp{steps * sim.last_dt(), rk2 ? 0.5 : 0.0, rk2 ? 0.5 : 1.0, p.g_eff, !centred, centred};
+        const Fields g = twin(f);
+        const Fields h = twin(f);  // the new kernel runs on a copy, so that f stays the input of every case
+        const double a = update_stage(h, sp), b = reference_update(g, sp);
+        const std::string at =
+            "update, dt " + std::to_string(sp.dt) + (rk2 ? ", rk2" : ", euler") + (centred ? ", centred" : "");
+        expect_same_bytes(h.U, g.U, at + ": U");
+        expect_same_bytes(h.flag, g.flag, at + ": flags");
+        EXPECT_EQ(a, b) << at;
+        if (steps > 1.0) {
+          EXPECT_GT(a, 0.0) << at << ": the case must refuse some cells";
+        }
+      }
+  for (const bool transport : {false, true})
+    for (const bool split : {false, true}) {
+      const StepLimits a = step_limits(f, gran, transport, true, split);
+      const StepLimits b = reference_limits(f, gran, transport, true, split);
+      const double x[] = {a.acoustic, a.viscous, a.thermal, a.cooling, a.rate[0], a.rate[1], a.rate[2], a.positivity};
+      const double y[] = {b.acoustic, b.viscous, b.thermal, b.cooling, b.rate[0], b.rate[1], b.rate[2], b.positivity};
+      for (int q = 0; q < 8; ++q)
+        EXPECT_TRUE(same_bytes(x[q], y[q])) << "limit " << q << ": " << x[q] << " against " << y[q];
+    }
+  // A step's cooling, and one so long that cold cells reach the floor.
+  for (const double tau : {0.5 * sim.last_dt(), 1e4}) {
+    const Fields g = twin(f);
+    const Fields h = twin(f);
+    const Rkl2StageReport a = collisional_cooling(h, tau, cfg.floors.T_floor);
+    const Rkl2StageReport b = reference_cooling(g, tau, cfg.floors.T_floor);
+    const std::string at = "cooling over " + std::to_string(tau);
+    expect_same_bytes(h.U, g.U, at + ": U");
+    expect_same_bytes(h.W, g.W, at + ": primitives");
+    EXPECT_EQ(a.T_floor_cells, b.T_floor_cells) << at;
+    EXPECT_TRUE(same_bytes(a.energy_added, b.energy_added)) << at;
+    if (tau > 1.0) {
+      EXPECT_GT(a.T_floor_cells, 0.0) << at << ": the case must floor some cells";
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
-    Layers, ParabolicKernels,
+    Layers, RowKernels,
     ::testing::Values(Case{"box3d", 12, 6, 24, TransportClosure::jenkins_richman, WallThermal::adiabatic},
                       Case{"slice", 40, 1, 24, TransportClosure::jenkins_richman, WallThermal::inelastic},
                       Case{"column", 1, 1, 40, TransportClosure::jenkins_richman, WallThermal::adiabatic},
