@@ -25,6 +25,7 @@ set(GRANHYDRO_KERNEL_SOURCES
   numerics/timestep.cpp
   boundary/halo.cpp
   boundary/block_halo.cpp
+  boundary/box_ghosts.cpp
   boundary/walls.cpp
   diagnostics/totals.cpp
   diagnostics/snapshot_fields.cpp

@@ -39,6 +39,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_halo_split.cpp
   unit/test_primitives.cpp
   unit/test_row_kernels.cpp
+  unit/test_box_ghosts.cpp
 )
 
 # Config parsing and the bad-config corpus (tests/config/), HDF5/XDMF/checkpoint I/O (tests/io/).

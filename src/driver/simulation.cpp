@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "granhydro/boundary/block_halo.hpp"
+#include "granhydro/boundary/box_ghosts.hpp"
 #include "granhydro/boundary/walls.hpp"
 #include "granhydro/diagnostics/layer_diagnostics.hpp"
 #include "granhydro/mesh/halo_split.hpp"
@@ -65,6 +66,11 @@ void Simulation::fill_ghosts(double t) {
 void Simulation::begin_ghosts(double t) {
   finish_ghosts();  // one exchange in flight at a time
   KernelTimes::Scope s(times_, "boundaries");
+  if (decomposition_.size() == 1) {
+    // One domain: every ghost in one launch, straight from the cells it stands for.
+    fill_box_ghosts(fields_.W, fields_.grid, cfg_.grid.periodic_z, cfg_.walls, plate_.gravity(t));
+    return;
+  }
   ghosts_in_flight_ = halo_->begin(fields_.W);
   ghosts_t_ = t;
   late_[0] = halo_->late(0);

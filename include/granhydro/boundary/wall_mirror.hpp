@@ -1,0 +1,35 @@
+#pragma once
+// The wall ghosts' rule (boundary/walls.hpp), for one ghost cell from the cell it mirrors: shared by
+// the wall fill (walls.cpp) and the whole-box fill (box_ghosts.cpp), so that both give the same
+// numbers.
+#include "granhydro/config/run_config.hpp"
+#include "granhydro/mesh/fields.hpp"
+#include "granhydro/physics/granular.hpp"
+
+namespace granhydro {
+
+struct WallMirror {
+  double tangential_sign;  // -1 no-slip, +1 free-slip
+  double gdz;              // g_eff dz: the ghost pressure continues the hydrostatic profile
+
+  static WallMirror of(const WallConfig& walls, const Grid& g, double g_eff) {
+    return {walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * g.dz};
+  }
+
+  // Ghost (kg, j, i) from cell (km, jm, im), `layer` cells beyond the wall face (0: the first),
+  // top: the ceiling's side.
+  KOKKOS_INLINE_FUNCTION void fill(const Array4& W, int kg, int j, int i, int km, int jm, int im, int layer,
+                                   bool top) const {
+    for (int v = 0; v < kNPrim; ++v) W(v, kg, j, i) = W(v, km, jm, im);
+    W(PVZ, kg, j, i) = -W(PVZ, km, jm, im);
+    W(PVX, kg, j, i) = tangential_sign * W(PVX, km, jm, im);
+    W(PVY, kg, j, i) = tangential_sign * W(PVY, km, jm, im);
+    // Discretely hydrostatic ghost pressure, (p_g - p_m)/dz = -n g_eff across the wall, so a layer
+    // at rest sees no pressure deviation at the wall (no spurious wall jets). Kept positive.
+    const double pm = W(PP, km, jm, im), dist = double(2 * layer + 1);
+    const double pg = pm + (top ? -1.0 : 1.0) * dist * gdz * W(PN, km, jm, im);
+    W(PP, kg, j, i) = dmax(pg, 0.25 * pm);
+  }
+};
+
+}  // namespace granhydro
