@@ -116,11 +116,11 @@ void Simulation::each_face_box(const std::function<void(int, const Box&)>& work)
 
 void Simulation::refresh_primitives(double t) { refresh_primitives(t, counters_, 1.0); }
 
-void Simulation::refresh_primitives(double t, Counters& tally, double weight, bool in_flight) {
+void Simulation::refresh_primitives(double t, Counters& tally, double weight, bool in_flight, bool reuse_g0) {
   FloorReport r;
   {
     KernelTimes::Scope s(times_, "primitives");
-    r = compute_primitives(fields_, cfg_.granular, cfg_.floors);
+    r = compute_primitives(fields_, cfg_.granular, cfg_.floors, reuse_g0);
   }
   // The messages travel during the reduction below (and, in_flight, the first fluxes).
   begin_ghosts(t);
@@ -304,7 +304,8 @@ double Simulation::step(double dt_cap) {
     if (try_step(dt, tally)) {
       // W from U afresh at the end of every step (the split step's sub-steps rescale it in place,
       // equal to round-off): so W is a function of U alone and a restart continues bit for bit.
-      refresh_primitives(t_ + dt, tally, 1.0);
+      // The split step's density has not changed since its last pass (after H): g0's pow is reused.
+      refresh_primitives(t_ + dt, tally, 1.0, false, true);
       counters_.nu_floor_cells += tally.nu_floor_cells;
       counters_.mass_added += tally.mass_added;
       counters_.T_floor_cells += tally.T_floor_cells;

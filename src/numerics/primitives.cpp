@@ -11,10 +11,11 @@ namespace {
 // C: the transport closure (physics/closures.hpp), chosen once per launch.
 template <class C>
 struct ConsToPrim {
-  Array4 U, W;
+  Array4 U, W, cache;
   Box box;
   Granular g;
   double n_floor, T_floor, vol;
+  bool reuse;  // take x from the cache where n is the cached one
 
   // Host backends: one (k, j) row per iteration, so no index is decoded per cell (two 64-bit
   // divisions per cell were a third of this kernel) and the counters are summed in registers.
@@ -40,7 +41,8 @@ struct ConsToPrim {
 
   // A row on a host backend, in chunks and in four loops, so that the two loops doing the work
   // vectorise: (1) flag the cells that need a floor, are bad or lie past the cap; (2) the pow of
-  // g0 for every cell (a library call, scalar); (3) primitives and cell_eos_below_cap from it,
+  // g0 for every cell (a library call, scalar), or with reuse the cached one where n is the cached
+  // n, and the cache updated; (3) primitives and cell_eos_below_cap from it,
   // vectorised; (4) the flagged cells again through cell(), which applies floors and counts.
   // (3) gives bit for bit what cell() gives for the cells it keeps.
   KOKKOS_FORCEINLINE_FUNCTION void row(const int k, const int j, double c[6]) const {
@@ -51,6 +53,8 @@ struct ConsToPrim {
     const long su = long(U.stride(0)), sw = long(W.stride(0));
     double* const u = &U(0, k, j, 0);
     double* const w = &W(0, k, j, 0);
+    double* const key = &cache(0, k, j, 0);
+    double* const cached_x = &cache(1, k, j, 0);
     const int i0 = box.i0, i1 = box.i0 + box.ni;
     constexpr int kChunk = 64;
     for (int c0 = i0; c0 < i1; c0 += kChunk) {
@@ -70,7 +74,12 @@ struct ConsToPrim {
         special[i - c0] = plain ? 0.0 : 1.0;
         nu[i - c0] = plain ? v : 0.5 * self.g.nu_cap;  // a harmless argument for the pow
       }
-      for (int i = c0; i < c1; ++i) x[i - c0] = self.g.g0_power(nu[i - c0]);
+      for (int i = c0; i < c1; ++i) {
+        const bool plain = special[i - c0] == 0.0;
+        x[i - c0] = self.reuse && plain && u[i] == key[i] ? cached_x[i] : self.g.g0_power(nu[i - c0]);
+        key[i] = plain ? u[i] : -1.0;  // a floored cell's x is not its density's
+        cached_x[i] = x[i - c0];
+      }
       GRANHYDRO_IVDEP
       for (int i = c0; i < c1; ++i) {
         const double n = u[i];
@@ -152,13 +161,14 @@ struct ConsToPrim {
 
 }  // namespace
 
-FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors) {
+FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors, bool reuse_g0) {
   const Box box = f.grid.interior();
   FloorReport r;
   const long n = kHostLoops ? long(box.nj) * box.nk : box.size();
   with_closure(g.closure, [&](auto closure) {
     const ConsToPrim<decltype(closure)> kernel{
-        f.U, f.W, box, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume()};
+        f.U,     f.W, f.eos_cache, box, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume(),
+        reuse_g0};
     Kokkos::parallel_reduce("primitives", Policy(0, n), kernel, r.nu_floor_cells, r.mass_added, r.T_floor_cells,
                             r.energy_added, r.cap_cells, r.bad_cells);
     return 0;

@@ -50,7 +50,8 @@ TEST(Memory, FieldsBytesIsWhatFieldsAllocates) {
     const Grid g = Grid::make(n[0], n[1], n[2], n[0], n[1], n[2]);
     for (const bool sts : {false, true}) {
       const Fields f(g, sts);
-      double bytes = double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span()) * sizeof(double);
+      double bytes =
+          double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span() + f.eos_cache.span()) * sizeof(double);
       for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
       bytes += double(f.U_step.span() + f.Y_prev.span() + f.M0.span()) * sizeof(double);
       EXPECT_EQ(Fields::bytes(g, sts), bytes) << n[0] << " x " << n[1] << " x " << n[2] << " sts " << sts;
@@ -70,7 +71,7 @@ TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
     msg = e.what();
   }
   EXPECT_NE(
-      msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 483 PiB of memory (solver arrays 377 PiB"),
+      msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 497 PiB of memory (solver arrays 391 PiB"),
       std::string::npos)
       << msg;
   EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;

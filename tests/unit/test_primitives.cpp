@@ -4,6 +4,7 @@
 #include <Kokkos_Core.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "granhydro/config/run_config.hpp"
 #include "granhydro/numerics/primitives.hpp"
@@ -95,6 +96,53 @@ void expect_primitives_agree_with_the_model(TransportClosure closure) {
   // the floored cells hold the floor values
   EXPECT_DOUBLE_EQ(W(PN, grid.gz, 1 + grid.gy, 70 + grid.gx), g.number_density(floors.nu_floor));
   EXPECT_DOUBLE_EQ(W(PT, grid.gz, 2 + grid.gy, 3 + grid.gx), floors.T_floor);
+}
+
+// reuse_g0 takes the last pass's pow of g0 where the density is the cached one: a second pass with
+// it gives, byte for byte, what a pass without it gives, for cells whose density is unchanged (the
+// energy changed), changed, floored before (density, temperature) and floored now.
+TEST(Primitives, ReusedPowOfG0IsTheFreshOneByteForByte) {
+  SimConfig cfg;
+  const Granular g = cfg.granular;
+  const FloorConfig floors = cfg.floors;
+  const Grid grid = Grid::make(150, 2, 2, 150.0, 2.0, 2.0);
+  Fields a(grid), b(grid);
+  auto U = Kokkos::create_mirror(a.U);
+  Kokkos::deep_copy(U, 0.0);
+  auto fill = [&](bool second) {
+    for (int k = 0; k < grid.nz; ++k)
+      for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) {
+          double nu = 1e-4 + 0.6 * ((i * 7 + j * 3 + k * 11) % 89) / 88.0;
+          if (second && i % 3 == 0) nu *= 1.0 + 1e-9;  // changed density
+          if (i == 40 && !second) nu = 1e-9;           // floored, then not
+          if (i == 41 && second) nu = 1e-9;            // floored now
+          double T = (second ? 2e-3 : 1e-3) * (1 + i % 7);
+          if (i == 43 && !second) T = 1e-14;  // at the temperature floor, then not, at the same density
+          const double n = g.number_density(nu);
+          const int I = i + grid.gx, J = j + grid.gy, K = k + grid.gz;
+          U(IDN, K, J, I) = n;
+          U(IMX, K, J, I) = 0.01 * n;
+          U(IMY, K, J, I) = 0.0;
+          U(IMZ, K, J, I) = -0.02 * n;
+          U(IEN, K, J, I) = 0.5 * n * (1e-4 + 4e-4) + 1.5 * n * T;
+        }
+  };
+  fill(false);
+  Kokkos::deep_copy(a.U, U);
+  compute_primitives(a, g, floors);
+  fill(true);
+  Kokkos::deep_copy(a.U, U);
+  Kokkos::deep_copy(b.U, U);
+  const FloorReport ra = compute_primitives(a, g, floors, true), rb = compute_primitives(b, g, floors);
+  EXPECT_EQ(ra.nu_floor_cells, rb.nu_floor_cells);
+  EXPECT_GT(ra.nu_floor_cells, 0.0);
+  auto Wa = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a.W);
+  auto Wb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.W);
+  long differ = 0;
+  for (std::size_t n = 0; n < Wa.size(); ++n)
+    if (std::memcmp(Wa.data() + n, Wb.data() + n, sizeof(double)) != 0) ++differ;
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(Primitives, AgreeWithTheModelCellByCellAndCountTheFloors) {

@@ -118,7 +118,8 @@ class Simulation {
   // W from U, ghosts filled for time t; checks the state. Floors are added to `tally` with the
   // weight the rest of the step gives the state (1 at the end of a step).
   // in_flight: leave the halo messages travelling (begin_ghosts) for the fluxes to land.
-  void refresh_primitives(double t, Counters& tally, double weight, bool in_flight = false);
+  // reuse_g0: compute_primitives's (the Granular is the run's own).
+  void refresh_primitives(double t, Counters& tally, double weight, bool in_flight = false, bool reuse_g0 = false);
   void refresh_primitives(double t);  // into counters_, weight 1
   void fill_ghosts(double t);
   // fill_ghosts in two halves (boundary/halo.hpp): begin_ghosts leaves a decomposed run's halo

@@ -44,6 +44,11 @@ struct Fields {
   // start of the step (where a retaken step restarts), the stage before last Y_{j-2}, and the
   // parabolic operator of the sub-step's initial state M(Y_0). Y_0 itself is U0.
   Array4 U_step, Y_prev, M0;
+  // (2, k, j, i): the density of the last primitives pass and the one pow of its g0 (x in
+  // physics/granular.hpp's g0_power; key -1 where the cell took the floors' path). A pass whose
+  // density is unchanged (the end of a split step: n is fixed through the parabolic and cooling
+  // sub-steps) takes x from here instead of calling pow again; the same argument gives the same x.
+  Array4 eos_cache;
 
   // Bytes the constructor allocates: every View below, ghosts included. The memory check before a
   // run (driver/memory.hpp) uses it, so a View added here must be counted here. In double: exact
@@ -52,7 +57,7 @@ struct Fields {
     const double cells = double(g.NX()) * double(g.NY()) * double(g.NZ());
     const int sts = super_time_stepping ? 3 * int(kNCons) : 0;
     return double(sizeof(double)) * cells *
-           double(2 * int(kNCons) + int(kNPrim) + 1 + int(kNCons) * g.active_dims() + sts);
+           double(2 * int(kNCons) + int(kNPrim) + 1 + 2 + int(kNCons) * g.active_dims() + sts);
   }
 
   explicit Fields(const Grid& g, bool super_time_stepping = false) : grid(g) {
@@ -61,6 +66,7 @@ struct Fields {
     U0 = Array4("U0", int(kNCons), NZ, NY, NX);
     W = Array4("W", int(kNPrim), NZ, NY, NX);
     flag = Array4("fallback_flag", 1, NZ, NY, NX);
+    eos_cache = Array4("eos_cache", 2, NZ, NY, NX);
     const char* names[3] = {"Fx", "Fy", "Fz"};
     for (int d = 0; d < 3; ++d)
       if (g.active(d)) F[d] = Array4(std::string(names[d]), int(kNCons), NZ, NY, NX);

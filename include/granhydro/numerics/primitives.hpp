@@ -17,7 +17,10 @@ struct FloorReport {
 };
 
 // W(interior) from U(interior); floors write back into U so that U and W agree.
-FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors);
+// reuse_g0: a cell whose density is the last pass's (Fields::eos_cache) takes that pass's pow of g0
+// (host backends; bit for bit what the pow gives). Only for a caller whose Granular is the one of
+// that last pass (a Simulation's own steps).
+FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors, bool reuse_g0 = false);
 
 // Interior index and values of the first bad cell (for the abort message); host, slow, rare.
 struct BadCell {
