@@ -22,10 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "granhydro/boundary/box_ghosts.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/primitives.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/timestep.hpp"
 #include "granhydro/numerics/update.hpp"
 #include "granhydro/version_info.hpp"
@@ -74,8 +76,14 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
                                [gc](benchmark::State& st) {
                                  Simulation& s = gc->get();
                                  s.kernel_times().clear();
-                                 for (auto _ : st) s.step();
+                                 double stages = 0;
+                                 for (auto _ : st) {
+                                   s.step();
+                                   stages += s.last_step().sts_stages;
+                                 }
                                  report(st, s.grid().cells(), 0.0);
+                                 // RKL2 stages a step (both half steps; 0 when explicit)
+                                 st.counters["stages"] = benchmark::Counter(stages / double(st.iterations()));
                                  for (const auto& kv : s.kernel_times().seconds())
                                    st.counters["s_" + kv.first] =
                                        benchmark::Counter(kv.second / double(st.iterations()));
@@ -114,8 +122,55 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
     // a zero-length step: the same work, and the state does not change between iterations
     update_stage(s.fields(), StageParams{0.0, 0.5, 0.5, s.plate().g_eff(s.time()), true});
   });
+  // One RKL2 stage (j >= 2) of the state with itself: tau = 0 and Y_0 = Y_{j-2} = U, set once, so
+  // every iteration sees the same numbers (bench_kernels.cpp's BM_Rkl2Stage).
+  benchmark::RegisterBenchmark(("BM_Rkl2Stage/" + g).c_str(),
+                               [gc](benchmark::State& st) {
+                                 Simulation& s = gc->get();
+                                 const Fields& f = s.fields();
+                                 if (!f.Y_prev.is_allocated()) {
+                                   st.SkipWithError("no RKL2 arrays (numerics.parabolic = explicit)");
+                                   return;
+                                 }
+                                 Kokkos::deep_copy(f.U0, f.U);
+                                 Kokkos::deep_copy(f.Y_prev, f.U);
+                                 for (auto _ : st) {
+                                   benchmark::DoNotOptimize(rkl2_stage(f, 10, 5, 0.0, s.config().floors.T_floor));
+                                   Kokkos::fence();
+                                 }
+                                 report(st, s.grid().cells(), 8.0 * (4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
+                               })
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+  // Every ghost of the box in one launch (boundary/box_ghosts.hpp): bytes are each ghost's
+  // primitives written and its source's read, per interior cell.
+  {
+    const GridConfig& c = gc->cfg.grid;
+    const Grid gr = Grid::make(c.nx, c.ny, c.nz, c.Lx, c.Ly, c.Lz);
+    const double ghosts = double(gr.NX()) * gr.NY() * gr.NZ() - double(gr.cells());
+    kernel("BM_BoxGhosts", 8.0 * 2 * kNPrim * ghosts / double(gr.cells()), [](Simulation& s) {
+      fill_box_ghosts(s.fields().W, s.grid(), s.config().grid.periodic_z, s.config().walls, s.plate().g_eff(s.time()));
+    });
+  }
   kernel("BM_StepLimits", 8.0 * 8,
          [](Simulation& s) { benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true)); });
+}
+
+// STREAM's triad in the same run (bench_kernels.cpp's BM_Triad, 3 arrays of 128 MiB, 24 bytes an
+// element): the bandwidth each kernel's bytes/s is read against. (A named function: nvcc takes no
+// device lambda inside another lambda.)
+void triad(benchmark::State& st) {
+  const long n = 1L << 24;
+  Kokkos::View<double*, ExecSpace::memory_space> a("a", n), b("b", n), c("c", n);
+  Kokkos::deep_copy(b, 1.0);
+  Kokkos::deep_copy(c, 2.0);
+  const double s = 3.0;
+  for (auto _ : st) {
+    Kokkos::parallel_for(
+        "triad", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i) + s * c(i); });
+    Kokkos::fence();
+  }
+  report(st, n, 24.0);
 }
 
 bool take(const std::string& arg, const char* key, std::string& value) {
@@ -188,6 +243,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return usage(e.what());
   }
+  benchmark::RegisterBenchmark("BM_Triad/2^24", triad)->UseRealTime()->Unit(benchmark::kMicrosecond);
   for (GridCase& gc : cases) register_grid(&gc, steps, kernels);
   benchmark::AddCustomContext("granhydro_version", version_string());
   benchmark::AddCustomContext("granhydro_exec_space", ExecSpace::name());

@@ -33,18 +33,51 @@ struct BoxGhosts {
     for (int v = 0; v < kNPrim; ++v) W(v, k, j, i) = W(v, ks, js, is);
   }
 
-  // Host backends: a (k, j) row; an interior row has only its x ghosts to fill.
-  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1) const {
-    const bool interior_row = image(j, 1) == j && k >= g[2] && k < g[2] + n[2];
-    if (interior_row) {
+  // Host backends: a (k, j) row, as copies of whole source rows (vectorised), then the rule's
+  // changes of the mirrored variables; an interior row has only its x ghosts to fill. The same
+  // numbers as operator() cell by cell.
+  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int, const int) const {
+    const bool z_ghost = k < g[2] || k >= g[2] + n[2];
+    const int js = image(j, 1);
+    const bool top = k >= g[2] + n[2];
+    const int layer = top ? k - g[2] - n[2] : g[2] - 1 - k;
+    const int ks = z_ghost && walls ? (top ? g[2] + n[2] - 1 - layer : g[2] + layer) : image(k, 2);
+    const long sv = long(W.stride(0));
+    double* const dst = &W(0, k, j, 0);
+    const double* const src = &W(0, ks, js, 0);
+    const int nx = n[0], gx = g[0];
+    if (ks == k && js == j) {  // an interior row
       for (int v = 0; v < kNPrim; ++v)
-        for (int c = 0; c < g[0]; ++c) {
-          W(v, k, j, c) = W(v, k, j, c + n[0]);
-          W(v, k, j, g[0] + n[0] + c) = W(v, k, j, g[0] + c);
+        for (int c = 0; c < gx; ++c) {
+          dst[v * sv + c] = dst[v * sv + c + nx];
+          dst[v * sv + gx + nx + c] = dst[v * sv + gx + c];
         }
       return;
     }
-    for (int i = i0; i < i1; ++i) (*this)(k, j, i);
+    const int NX = nx + 2 * gx;
+    for (int v = 0; v < kNPrim; ++v) {
+      double* const d = dst + v * sv;
+      const double* const q = src + v * sv;
+      GRANHYDRO_IVDEP
+      for (int i = gx; i < gx + nx; ++i) d[i] = q[i];
+      for (int c = 0; c < gx; ++c) {
+        d[c] = q[c + nx];
+        d[gx + nx + c] = q[gx + c];
+      }
+    }
+    if (!(z_ghost && walls)) return;
+    // The wall rule (boundary/wall_mirror.hpp) on the copied row, from the source row.
+    const double sign = rule.tangential_sign, dist = double(2 * layer + 1), up = top ? -1.0 : 1.0;
+    GRANHYDRO_IVDEP
+    for (int i = 0; i < NX; ++i) {
+      const int is = image(i, 0);
+      dst[PVZ * sv + i] = -src[PVZ * sv + is];
+      dst[PVX * sv + i] = sign * src[PVX * sv + is];
+      dst[PVY * sv + i] = sign * src[PVY * sv + is];
+      const double pm = src[PP * sv + is];
+      const double pg = pm + up * dist * rule.gdz * src[PN * sv + is];
+      dst[PP * sv + i] = dmax(pg, 0.25 * pm);
+    }
   }
 };
 
