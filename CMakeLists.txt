@@ -11,12 +11,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# ccache when present (scripts/setup-deps.sh installs it): repeat CI builds compile nothing twice.
-find_program(GRANHYDRO_CCACHE ccache)
-if(GRANHYDRO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRANHYDRO_CCACHE})
-endif()
-
 option(GRANHYDRO_TESTS "Build the GoogleTest suite" ON)
 option(GRANHYDRO_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(GRANHYDRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -40,6 +34,25 @@ if(NOT DEFINED Kokkos_ROOT AND NOT DEFINED ENV{Kokkos_ROOT} AND NOT DEFINED Kokk
 endif()
 find_package(Kokkos 3.4 REQUIRED)
 message(STATUS "granhydro: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${Kokkos_DEVICES}")
+
+# ccache when present (scripts/setup-deps.sh installs it): repeat CI builds compile nothing twice.
+# Not under Kokkos's compile launcher (a CUDA Kokkos with the host compiler as CMAKE_CXX_COMPILER,
+# the cuda preset): the launcher hands a command to nvcc_wrapper only when its executable is the
+# C++ compiler, so `ccache g++ ...` would reach g++ with nvcc's flags (-arch=sm_90, -extended-lambda).
+get_property(_kokkos_launcher GLOBAL PROPERTY RULE_LAUNCH_COMPILE)
+if(_kokkos_launcher)
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    message(FATAL_ERROR "CMAKE_CXX_COMPILER_LAUNCHER (${CMAKE_CXX_COMPILER_LAUNCHER}) hides the C++ compiler "
+            "from Kokkos's compile launcher, which would then give nvcc's flags to ${CMAKE_CXX_COMPILER}: "
+            "drop it (docs/portability.md)")
+  endif()
+  message(STATUS "granhydro: Kokkos's compile launcher is on (${_kokkos_launcher}): no ccache")
+else()
+  find_program(GRANHYDRO_CCACHE ccache)
+  if(GRANHYDRO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${GRANHYDRO_CCACHE})
+  endif()
+endif()
 
 # Native code generation. -march=native lets the compiler use every instruction of the CPU that
 # builds (AVX2/AVX-512, FMA): measured faster here (docs/performance.md, "Kernels after issue 8"),
