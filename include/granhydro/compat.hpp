@@ -33,10 +33,11 @@ using Policy = Kokkos::RangePolicy<ExecSpace>;
 
 // Fully unroll the short loop that follows (over velocity components or conserved variables), so
 // that the loop around a kernel's body is the one the compiler vectorises: gcc otherwise
-// vectorises the 3- or 5-trip inner loop and gives up on the row.
+// vectorises the 3- or 5-trip inner loop and gives up on the row. nvcc's host pass defines
+// __GNUC__ but rejects the GCC pragma (warning 1675-D): nothing there.
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__clang__)
 #define GRANHYDRO_UNROLL _Pragma("unroll")
-#elif defined(__GNUC__)
+#elif defined(__GNUC__) && !defined(__NVCC__)
 #define GRANHYDRO_UNROLL _Pragma("GCC unroll 8")
 #else
 #define GRANHYDRO_UNROLL
