@@ -1,6 +1,33 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test programs are listed by running them after linking (gtest discovery, no Kokkos started),
+# and a CUDA program does not load without the driver's libcuda.so.1: on a machine without one
+# the build stops there. Say so at configure time, with the remedy scripts/gpu-check.sh applies.
+if("CUDA" IN_LIST Kokkos_DEVICES)
+  execute_process(COMMAND ldconfig -p OUTPUT_VARIABLE _ldcache ERROR_QUIET)
+  set(_libcuda_found FALSE)
+  if(_ldcache MATCHES "libcuda\\.so\\.1 ")
+    set(_libcuda_found TRUE)
+  endif()
+  string(REPLACE ":" ";" _ldpath "$ENV{LD_LIBRARY_PATH}")
+  foreach(_dir IN LISTS _ldpath)
+    if(_dir AND EXISTS "${_dir}/libcuda.so.1")
+      set(_libcuda_found TRUE)
+    endif()
+  endforeach()
+  if(NOT _libcuda_found)
+    set(_stubs "<CUDA toolkit>/lib64/stubs")
+    if(CUDAToolkit_LIBRARY_DIR)
+      set(_stubs "${CUDAToolkit_LIBRARY_DIR}/stubs")
+    endif()
+    message(WARNING "granhydro: no libcuda.so.1 here (no CUDA driver), so the test programs cannot be "
+            "listed after they link. Build with LD_LIBRARY_PATH naming a folder that holds a link "
+            "libcuda.so.1 -> ${_stubs}/libcuda.so, as scripts/gpu-check.sh build does "
+            "(docs/portability.md, \"A CUDA build here\")")
+  endif()
+endif()
+
 add_library(granhydro_test_main OBJECT common/kokkos_main.cpp)
 target_link_libraries(granhydro_test_main PUBLIC Kokkos::kokkos GTest::gtest)
 
