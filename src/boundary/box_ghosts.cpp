@@ -4,7 +4,9 @@
 #include "granhydro/mesh/loops.hpp"
 
 namespace granhydro {
-namespace {
+// A named namespace, not an anonymous one: a CUDA build never calls row(), and nvcc warns about an
+// unreferenced member of a class with internal linkage.
+namespace box_ghost_kernels {
 
 struct BoxGhosts {
   Array4 W;
@@ -81,10 +83,11 @@ struct BoxGhosts {
   }
 };
 
-}  // namespace
+}  // namespace box_ghost_kernels
 
 void fill_box_ghosts(const Array4& W, const Grid& gr, bool periodic_z, const WallConfig& walls, double g_eff) {
-  const BoxGhosts k{W, {gr.nx, gr.ny, gr.nz}, {gr.gx, gr.gy, gr.gz}, !periodic_z, WallMirror::of(walls, gr, g_eff)};
+  const box_ghost_kernels::BoxGhosts k{
+      W, {gr.nx, gr.ny, gr.nz}, {gr.gx, gr.gy, gr.gz}, !periodic_z, WallMirror::of(walls, gr, g_eff)};
   for_each_row("box_ghosts", Box{0, 0, 0, gr.NX(), gr.NY(), gr.NZ()}, k);
 }
 

@@ -223,6 +223,12 @@ Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double 
   return r;
 }
 
+}  // namespace
+
+// A named namespace, not the anonymous one: a CUDA build never calls Cooling::row(), and nvcc warns
+// about an unreferenced member of a class with internal linkage (the stage's row() is a template's).
+namespace cooling_kernels {
+
 // On the raw offsets of mesh/row_pointers.hpp, as the stage, so that a host row vectorises.
 struct Cooling {
   double *U, *W;
@@ -274,7 +280,7 @@ struct Cooling {
   }
 };
 
-}  // namespace
+}  // namespace cooling_kernels
 
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor) {
   const Rkl2Coefficients c = rkl2_coefficients(s, j);
@@ -284,7 +290,7 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 
 Rkl2StageReport collisional_cooling(const Fields& f, double tau, double T_floor) {
-  const Cooling k{f.U.data(), f.W.data(), Strides::of(f.U), tau, T_floor, f.grid.cell_volume()};
+  const cooling_kernels::Cooling k{f.U.data(), f.W.data(), Strides::of(f.U), tau, T_floor, f.grid.cell_volume()};
   Rkl2StageReport r;
   sum3_each_row("collisional_cooling", f.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
   return r;
