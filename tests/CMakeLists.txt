@@ -140,11 +140,14 @@ add_test(NAME cli.restart_refuses_physics_overrides
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_restart_overrides.sh $<TARGET_FILE:granhydro>)
 add_test(NAME cli.eos_table_stdout_no_clobber_readable_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_eos_table.sh $<TARGET_FILE:granhydro>)
+add_test(NAME cli.live_run_holds_its_output_folder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_folder_lock.sh $<TARGET_FILE:granhydro>)
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_exit_codes.sh $<TARGET_FILE:granhydro>)
 add_test(NAME cli.sweep_resumes_after_kill_without_redoing_frequencies
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli_sweep_resume.sh $<TARGET_FILE:granhydro>)
 set_tests_properties(cli.sweep_resumes_after_kill_without_redoing_frequencies PROPERTIES LABELS regression TIMEOUT 300)
+set_tests_properties(cli.live_run_holds_its_output_folder PROPERTIES LABELS regression TIMEOUT 120)
 set_tests_properties(cli.bad_configs_exit_2_and_write_nothing cli.sigkill_during_checkpoints_then_restart
                      cli.signals_and_wall_limit_checkpoint_and_restart cli.huge_grid_refused_before_writing
                      cli.restart_into_another_runs_folder_needs_overwrite cli.restart_refuses_physics_overrides

@@ -1,7 +1,7 @@
 # granhydro_app: the commands behind the program (run, check), host code only; the executable is
 # main.cpp's command line over it. The tests call run_program() directly.
 add_library(granhydro_app STATIC run_program.cpp check_program.cpp program_checks.cpp stop_signals.cpp
-  sweep_program.cpp sweep_table.cpp install_location.cpp)
+  sweep_program.cpp sweep_table.cpp install_location.cpp folder_lock.cpp)
 target_link_libraries(granhydro_app PUBLIC granhydro_kernels granhydro_config granhydro_io PRIVATE granhydro_analysis
   granhydro_warnings)
 

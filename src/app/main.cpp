@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -85,6 +86,13 @@ int main(int argc, char** argv) {
   }
   if (show_version) {
     std::printf("%s\n%s\n", granhydro::version_string().c_str(), granhydro::install_description().c_str());
+    // The thread binding Kokkos would otherwise warn about at every start (driver/kokkos_session.cpp).
+    const char* bind = std::getenv("OMP_PROC_BIND");
+    const char* places = std::getenv("OMP_PLACES");
+    std::printf(
+        "threads: OMP_PROC_BIND=%s, OMP_PLACES=%s; for speed set OMP_PROC_BIND=spread OMP_PLACES=threads "
+        "(KOKKOS_DISABLE_WARNINGS=OFF shows Kokkos's own start-up advice)\n",
+        bind ? bind : "(unset)", places ? places : "(unset)");
     return 0;
   }
   // Allocation failures (std::bad_alloc, Kokkos's allocation exceptions) and anything else thrown

@@ -10,6 +10,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "folder_lock.hpp"
 #include "granhydro/app/program_checks.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/campaign.hpp"
@@ -50,16 +51,24 @@ fs::path folder_of(const std::string& file) {
 
 // The output folder made ready for the run: another run's is refused without --overwrite, and
 // the files a run owns are removed with it. 0, or the exit code after the error was reported.
-int prepare_folder(const SimConfig& cfg, const RunOptions& opt, bool restart) {
+int prepare_folder(const SimConfig& cfg, const RunOptions& opt, bool restart, FolderLock& lock) {
   const std::string& dir = cfg.output.dir;
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    return report_error(
+        1, "cannot create output folder " + dir + ": output.dir = \"" + dir + "\" exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) return report_error(1, "cannot create output folder " + dir + ": " + ec.message());
+  // A live run holds its folder (folder_lock.hpp): a second run or a restart into it is refused
+  // before anything there is touched, with or without --overwrite.
+  const std::string busy = lock.take(dir);
+  if (!busy.empty()) return report_error(2, busy);
   // A restart continues in its checkpoint's own folder; any other non-empty folder is another run's.
   const bool own_folder = restart && fs::equivalent(dir, folder_of(opt.restart_path), ec);
-  if (!own_folder && fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      return report_error(
-          1, "cannot create output folder " + dir + ": output.dir = \"" + dir + "\" exists and is not a folder");
-    bool empty = fs::is_empty(dir, ec);
+  if (!own_folder) {
+    bool empty = true;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename() != FolderLock::file_name()) empty = false;
     if (!empty && !opt.overwrite)
       return report_error(
           2, "output folder " + dir + " exists and is not empty" +
@@ -69,8 +78,6 @@ int prepare_folder(const SimConfig& cfg, const RunOptions& opt, bool restart) {
       for (const auto& e : fs::directory_iterator(dir, ec))
         if (run_owned_file(e.path().filename().string())) fs::remove(e.path(), ec);
   }
-  fs::create_directories(dir, ec);
-  if (ec) return report_error(1, "cannot create output folder " + dir + ": " + ec.message());
   std::ofstream out(dir + "/config.toml");
   out << to_toml(cfg);
   out.close();
@@ -157,7 +164,8 @@ int run_program(const RunOptions& opt) {
   const std::string& dir = cfg.output.dir;
   std::error_code ec;
   // Rank 0 alone touches the folder, and every rank learns its verdict.
-  double prepared = world.root() ? prepare_folder(cfg, opt, restart != nullptr) : 0;
+  FolderLock lock;  // held until the run returns (rank 0's)
+  double prepared = world.root() ? prepare_folder(cfg, opt, restart != nullptr, lock) : 0;
   if (world.size() > 1) world.max(&prepared, 1);
   if (prepared != 0) return int(prepared);
 

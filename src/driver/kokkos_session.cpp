@@ -1,6 +1,7 @@
 // Kokkos's lifetime for the command-line program (driver/kokkos_session.hpp).
 #include "granhydro/driver/kokkos_session.hpp"
 
+#include <stdlib.h>
 #include <unistd.h>
 #include <Kokkos_Core.hpp>
 
@@ -40,6 +41,11 @@ class StdoutToStderr {
 
 KokkosSession::KokkosSession(int& argc, char** argv) {
   StdoutToStderr quiet;
+  // A quiet start: Kokkos's start-up warnings (above all its OMP_PROC_BIND advice, printed on every
+  // run without the variable) are off unless the user asks for them with KOKKOS_DISABLE_WARNINGS=OFF
+  // (or sets it at all: a value already there is kept). The binding advice is in `granhydro
+  // --version` and the README instead. Kokkos 3.4 to 5.x read this variable.
+  setenv("KOKKOS_DISABLE_WARNINGS", "ON", 0);
   Kokkos::initialize(argc, argv);
 }
 

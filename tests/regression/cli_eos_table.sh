@@ -23,19 +23,24 @@ check "[ $rc -eq 0 ] && head -1 t.csv | grep -q '^nu,n,g0,chi,p,c,mu,lambda,kapp
 "$exe" eos-table --csv new.csv --rows 3 > ../out 2> ../err; rc=$?
 check "[ $rc -eq 0 ] && [ \$(wc -l < new.csv) -eq 4 ] && grep -q 'wrote new.csv' ../out" "--csv new.csv: exit code $rc"
 # CSV on stdout, and nothing else there, even with Kokkos's OMP_PROC_BIND warning provoked
-OMP_PROC_BIND= "$exe" eos-table --csv - --rows 5 > ../out 2> ../err; rc=$?
+KOKKOS_DISABLE_WARNINGS=OFF OMP_PROC_BIND= "$exe" eos-table --csv - --rows 5 > ../out 2> ../err; rc=$?
 check "[ $rc -eq 0 ] && head -1 ../out | grep -q '^nu,' && [ \$(wc -l < ../out) -eq 6 ] && [ \$(grep -vc '^[0-9nu]' ../out) -eq 0 ]" \
   "--csv -: exit code $rc, stdout: $(cat ../out)"
 
 # a run's stdout holds no Kokkos warning either (Kokkos prints it on std::cout at initialize); with
-# the OpenMP backend the warning is provoked, and must be on stderr
+# the OpenMP backend and KOKKOS_DISABLE_WARNINGS=OFF the warning is provoked, and must be on stderr
 small_config ../run 3 > ../run.toml
-env -u OMP_PROC_BIND -u OMP_PLACES "$exe" run ../run.toml --quiet > ../out 2> ../err; rc=$?
+env -u OMP_PROC_BIND -u OMP_PLACES KOKKOS_DISABLE_WARNINGS=OFF "$exe" run ../run.toml --quiet --overwrite > ../out 2> ../err; rc=$?
 check "[ $rc -eq 0 ] && ! grep -q 'OMP_PROC_BIND\|Kokkos::' ../out" \
   "Kokkos's warning on stdout: exit code $rc; stdout: $(grep 'OMP_PROC_BIND\|Kokkos::' ../out)"
 if "$exe" --version | grep -q OpenMP; then
   check "grep -q 'OMP_PROC_BIND' ../err" "Kokkos's OMP_PROC_BIND warning not provoked: $(cat ../err)"
 fi
+# a quiet start: by default neither stream carries it
+env -u OMP_PROC_BIND -u OMP_PLACES -u KOKKOS_DISABLE_WARNINGS "$exe" run ../run.toml --quiet --overwrite > ../out 2> ../err; rc=$?
+check "[ $rc -eq 0 ] && ! grep -q 'OMP_PROC_BIND\|Kokkos::' ../out ../err" \
+  "the default start is not quiet: exit code $rc; $(cat ../out ../err)"
+check "env -u OMP_PROC_BIND \"$exe\" --version | grep -q 'OMP_PROC_BIND=(unset).*spread'" "--version gives no binding advice"
 
 # readable bounds
 for bad in "--T -1:--T -1 is out of range: must be a finite number > 0" \
