@@ -110,16 +110,13 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)  # toml++, the TOML reader of src/config/
 
-find_package(Git QUIET)
-set(GRANHYDRO_GIT_COMMIT "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _commit
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
-  if(_rc EQUAL 0)
-    set(GRANHYDRO_GIT_COMMIT "${_commit}")
-  endif()
-endif()
+# The commit a binary is built from, found at every build (cmake/git_commit.cmake), not once at
+# configure time: an incremental build after a commit would otherwise report the old one.
+set(GRANHYDRO_GIT_COMMIT_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUTPUT=${CMAKE_BINARY_DIR}/generated/granhydro/git_commit.hpp -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${GRANHYDRO_GIT_COMMIT_ARGS})
+add_custom_target(granhydro_git_commit COMMAND ${CMAKE_COMMAND} ${GRANHYDRO_GIT_COMMIT_ARGS}
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/granhydro/git_commit.hpp VERBATIM)
 set(GRANHYDRO_BUILD_TYPE "${CMAKE_BUILD_TYPE}")
 if(NOT GRANHYDRO_BUILD_TYPE)
   set(GRANHYDRO_BUILD_TYPE "multi-config")

@@ -15,6 +15,7 @@ out="$top/build/k5-$mode"
 mkdir -p "$out/generated/granhydro"
 sed -e 's/@PROJECT_VERSION@/check/' -e 's/@GRANHYDRO_GIT_COMMIT@/check/' \
   "$top/cmake/version.hpp.in" > "$out/generated/granhydro/version.hpp"
+printf '#pragma once\n#define GRANHYDRO_GIT_COMMIT "check"\n' > "$out/generated/granhydro/git_commit.hpp"
 common=(-I"$top/include" -I"$out/generated" -I/usr/include/hdf5/serial -I"$top/tests/common" -DNDEBUG)
 launcher=(); command -v ccache >/dev/null && launcher=(ccache)
 case $mode in

@@ -48,6 +48,7 @@ list(TRANSFORM GRANHYDRO_KERNEL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 function(granhydro_kernel_library name)
   add_library(${name} ${GRANHYDRO_KERNEL_SOURCES})
+  add_dependencies(${name} granhydro_git_commit)  # version_info.cpp reads the commit of this build
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PUBLIC granhydro_config granhydro_io granhydro_parallel PRIVATE Kokkos::kokkos
                         granhydro_warnings)
