@@ -9,32 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
 #include "granhydro/app/run_program.hpp"
 
 using namespace granhydro;
 
 namespace {
 
-std::vector<std::vector<std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> r;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) r.push_back(cell);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-int column(const std::vector<std::string>& header, const std::string& name) {
-  for (size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return int(i);
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
+using test::column;
+using test::read_csv;
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

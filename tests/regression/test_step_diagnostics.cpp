@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
 #include "granhydro/app/run_program.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/diagnostics/cycle_summary.hpp"
@@ -22,28 +23,9 @@ using namespace granhydro;
 
 namespace {
 
-using Table = std::vector<std::vector<std::string>>;
-
-Table read_csv(const std::string& path) {
-  std::ifstream in(path);
-  Table rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> r;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) r.push_back(cell);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-int column(const std::vector<std::string>& header, const std::string& name) {
-  for (size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return int(i);
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
+using Table = test::CsvTable;
+using test::column;
+using test::read_csv;
 
 double number(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
