@@ -1,5 +1,5 @@
 // The dispatcher: problem.name picks the set-up. A new problem is a file in src/problems/, a
-// declaration in problems/problem.hpp, a ProblemKind, its spelling in config/config_file.cpp and
+// declaration in problems/problem.hpp, a ProblemKind, its spelling in config/key_table.cpp and
 // a case here; the driver is not touched.
 #include "granhydro/problems/problem.hpp"
 

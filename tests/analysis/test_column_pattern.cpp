@@ -44,8 +44,11 @@ TEST(ColumnPattern, ModeCoefficientsAreTheCosineAmplitudes) {
   const auto c = mode_coefficients(stripes(168, 4, 5.4, 0.2, 0.7, 0.0, 1));
   EXPECT_NEAR(c[0].real(), 5.4, 1e-12);
   EXPECT_NEAR(std::abs(c[4]) / 5.4, 0.2, 1e-12);
-  for (size_t k = 1; k < c.size(); ++k)
-    if (k != 4) EXPECT_LT(std::abs(c[k]), 1e-12) << k;
+  for (size_t k = 1; k < c.size(); ++k) {
+    if (k != 4) {
+      EXPECT_LT(std::abs(c[k]), 1e-12) << k;
+    }
+  }
 }
 
 TEST(ColumnPattern, StripeCountOfNoisyStripesOneToTen) {
