@@ -13,6 +13,7 @@
 #include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/timestep.hpp"
 #include "granhydro/numerics/update.hpp"
+#include "stream_triad.hpp"
 
 namespace {
 
@@ -57,22 +58,8 @@ void BM_Copy(benchmark::State& st) {
 }
 BENCHMARK(BM_Copy)->Arg(24)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-// STREAM's triad a = b + s c on 2^range doubles (3 arrays of 128 MiB at 24), counted as STREAM
-// counts it (24 bytes an element, no write-allocate): the bandwidth each kernel's bytes/s is a
-// fraction of, measured in the same run.
-void BM_Triad(benchmark::State& st) {
-  const long n = 1L << st.range(0);
-  Kokkos::View<double*, ExecSpace::memory_space> a("a", n), b("b", n), c("c", n);
-  Kokkos::deep_copy(b, 1.0);
-  Kokkos::deep_copy(c, 2.0);
-  const double s = 3.0;
-  for (auto _ : st) {
-    Kokkos::parallel_for(
-        "triad", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i) + s * c(i); });
-    Kokkos::fence();
-  }
-  report(st, n, 24.0);
-}
+// STREAM's triad (stream_triad.hpp) on 2^range doubles.
+void BM_Triad(benchmark::State& st) { stream_triad(st, 1L << st.range(0)); }
 BENCHMARK(BM_Triad)->Arg(24)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_Primitives(benchmark::State& st) {

@@ -31,6 +31,7 @@
 #include "granhydro/numerics/timestep.hpp"
 #include "granhydro/numerics/update.hpp"
 #include "granhydro/version_info.hpp"
+#include "stream_triad.hpp"
 
 #ifndef GRANHYDRO_STEP_BENCH_CONFIG
 #define GRANHYDRO_STEP_BENCH_CONFIG "configs/paper/f025_3d.toml"
@@ -156,22 +157,8 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
          [](Simulation& s) { benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true)); });
 }
 
-// STREAM's triad in the same run (bench_kernels.cpp's BM_Triad, 3 arrays of 128 MiB, 24 bytes an
-// element): the bandwidth each kernel's bytes/s is read against. (A named function: nvcc takes no
-// device lambda inside another lambda.)
-void triad(benchmark::State& st) {
-  const long n = 1L << 24;
-  Kokkos::View<double*, ExecSpace::memory_space> a("a", n), b("b", n), c("c", n);
-  Kokkos::deep_copy(b, 1.0);
-  Kokkos::deep_copy(c, 2.0);
-  const double s = 3.0;
-  for (auto _ : st) {
-    Kokkos::parallel_for(
-        "triad", Policy(0, n), KOKKOS_LAMBDA(const long i) { a(i) = b(i) + s * c(i); });
-    Kokkos::fence();
-  }
-  report(st, n, 24.0);
-}
+// STREAM's triad in the same run (stream_triad.hpp).
+void triad(benchmark::State& st) { stream_triad(st, 1L << 24); }
 
 bool take(const std::string& arg, const char* key, std::string& value) {
   const std::string k = std::string("--") + key + "=";

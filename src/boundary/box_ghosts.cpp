@@ -69,16 +69,14 @@ struct BoxGhosts {
     }
     if (!(z_ghost && walls)) return;
     // The wall rule (boundary/wall_mirror.hpp) on the copied row, from the source row.
-    const double sign = rule.tangential_sign, dist = double(2 * layer + 1), up = top ? -1.0 : 1.0;
+    const double sign = rule.tangential_sign;
     GRANHYDRO_IVDEP
     for (int i = 0; i < NX; ++i) {
       const int is = image(i, 0);
       dst[PVZ * sv + i] = -src[PVZ * sv + is];
       dst[PVX * sv + i] = sign * src[PVX * sv + is];
       dst[PVY * sv + i] = sign * src[PVY * sv + is];
-      const double pm = src[PP * sv + is];
-      const double pg = pm + up * dist * rule.gdz * src[PN * sv + is];
-      dst[PP * sv + i] = dmax(pg, 0.25 * pm);
+      dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
     }
   }
 };

@@ -16,6 +16,15 @@ struct WallMirror {
     return {walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * g.dz};
   }
 
+  // Discretely hydrostatic ghost pressure, (p_g - p_m)/dz = -n g_eff across the wall, so a layer
+  // at rest sees no pressure deviation at the wall (no spurious wall jets); kept positive. From the
+  // mirrored cell's pressure and density, `layer` cells beyond the wall face, top: the ceiling's.
+  KOKKOS_INLINE_FUNCTION double pressure(double pm, double nm, int layer, bool top) const {
+    const double dist = double(2 * layer + 1);
+    const double pg = pm + (top ? -1.0 : 1.0) * dist * gdz * nm;
+    return dmax(pg, 0.25 * pm);
+  }
+
   // Ghost (kg, j, i) from cell (km, jm, im), `layer` cells beyond the wall face (0: the first),
   // top: the ceiling's side.
   KOKKOS_INLINE_FUNCTION void fill(const Array4& W, int kg, int j, int i, int km, int jm, int im, int layer,
@@ -24,11 +33,7 @@ struct WallMirror {
     W(PVZ, kg, j, i) = -W(PVZ, km, jm, im);
     W(PVX, kg, j, i) = tangential_sign * W(PVX, km, jm, im);
     W(PVY, kg, j, i) = tangential_sign * W(PVY, km, jm, im);
-    // Discretely hydrostatic ghost pressure, (p_g - p_m)/dz = -n g_eff across the wall, so a layer
-    // at rest sees no pressure deviation at the wall (no spurious wall jets). Kept positive.
-    const double pm = W(PP, km, jm, im), dist = double(2 * layer + 1);
-    const double pg = pm + (top ? -1.0 : 1.0) * dist * gdz * W(PN, km, jm, im);
-    W(PP, kg, j, i) = dmax(pg, 0.25 * pm);
+    W(PP, kg, j, i) = pressure(W(PP, km, jm, im), W(PN, km, jm, im), layer, top);
   }
 };
 
