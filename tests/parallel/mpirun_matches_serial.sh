@@ -6,7 +6,7 @@
 #   3. a rank killed (SIGKILL) mid-run leaves the last checkpoint intact: it restarts on 1 rank;
 #   4. --ranks-x that does not fit is refused (exit 2) before anything is written;
 #   5. the sweep (one rank so far) is refused on two;
-#   6. the wall-time limit and SIGTERM stop every rank with a checkpoint that restarts;
+#   6. the wall-time limit and SIGTERM (to mpirun) stop every rank with a checkpoint that restarts;
 #   7. a write failing on one rank only ends the job (exit 1) instead of hanging it.
 # usage: mpirun_matches_serial.sh GRANHYDRO MPIEXEC
 set -u
@@ -114,13 +114,21 @@ mpi 2 "$exe" run "$work/c.toml" --quiet --set run.cycles=50 --set output.wall_li
 [ $rc -eq 4 ] || fail "wall limit on 2 ranks: rc $rc, not 4: $(tail -3 "$work/w.log")"
 mpi 2 "$exe" run --restart "$work/walled/checkpoint.h5" --quiet --set run.max_steps=1 > "$work/w2.log" 2>&1 \
   || fail "the wall-limit checkpoint does not restart on 2 ranks: $(tail -3 "$work/w2.log")"
-mpi 2 "$exe" run "$work/c.toml" --quiet --set run.cycles=50 --set output.dir=\""$work/termed"\" > "$work/t.log" 2>&1 &
+# mpiexec itself in the background, not the mpi function: $! of a backgrounded function is a bash
+# subshell, and a SIGTERM to it kills that shell alone, orphaning a job that runs on (and, holding
+# its folder, refuses the restart below)
+"$mpiexec" -n 2 --oversubscribe "$exe" run "$work/c.toml" --quiet --set run.cycles=50 \
+  --set output.dir=\""$work/termed"\" > "$work/t.log" 2>&1 &
 job=$!
 for _ in $(seq 1 600); do [ -f "$work/termed/history.csv" ] && break; sleep 0.1; done
 sleep 2
 kill -TERM $job
 wait $job; rc=$?
-[ $rc -eq 143 ] || fail "SIGTERM to mpirun: rc $rc, not 143: $(tail -3 "$work/t.log")"
+# mpirun forwards the signal to every rank; its own exit code is its own (Open MPI 4.1 exits 1
+# when signalled, while each rank exits 143), so the ranks' message is what is checked
+[ $rc -ne 0 ] || fail "SIGTERM to mpirun: rc 0"
+grep -q "signal 15: checkpoint written" "$work/t.log" || fail "SIGTERM to mpirun: no checkpoint: $(tail -3 "$work/t.log")"
+pgrep -f "output.dir=\"$work/termed\"" > /dev/null && fail "SIGTERM to mpirun: a rank still runs after mpirun ended"
 mpi 2 "$exe" run --restart "$work/termed/checkpoint.h5" --quiet --set run.max_steps=1 > "$work/t2.log" 2>&1 \
   || fail "the SIGTERM checkpoint does not restart on 2 ranks: $(tail -3 "$work/t2.log")"
 
