@@ -62,19 +62,12 @@ class Runner {
     period_ = pl.period();
     t_end_ = cfg_.run.t_end > 0 ? cfg_.run.t_end : cfg_.run.cycles * period_;
     if (restart) {
-      Counters c;
       const auto& s = restart->scalars;
       auto get = [&s](const char* k) {
         auto it = s.find(k);
         return it == s.end() ? 0.0 : it->second;
       };
-      c.nu_floor_cells = get("nu_floor_cells");
-      c.mass_added = get("mass_added");
-      c.T_floor_cells = get("T_floor_cells");
-      c.energy_added = get("energy_added");
-      c.cap_cells = get("cap_cells");
-      c.fallback_cells = get("fallback_cells");
-      c.step_retries = get("step_retries");
+      const Counters c = counters_from(get);
       snap_index_ = long(get("snapshot_index"));
       if (restart->conserved.empty()) {  // read by blocks: each rank its own (collective)
         CheckpointState mine = *restart;
@@ -342,16 +335,9 @@ class Runner {
     s.time = sim_.time();
     s.step = sim_.steps();
     s.dt = sim_.last_dt();
-    const Counters& c = sim_.counters();
-    s.scalars = {{"nu_floor_cells", c.nu_floor_cells},
-                 {"mass_added", c.mass_added},
-                 {"T_floor_cells", c.T_floor_cells},
-                 {"energy_added", c.energy_added},
-                 {"cap_cells", c.cap_cells},
-                 {"snapshot_index", double(snap_index_)},
-                 {"fallback_cells", c.fallback_cells},
-                 {"step_retries", c.step_retries},
-                 {"ma_since_history", ma_since_history_}};
+    save_counters(sim_.counters(), s.scalars);
+    s.scalars["snapshot_index"] = double(snap_index_);
+    s.scalars["ma_since_history"] = ma_since_history_;
     stats_.save(s.scalars);
     summary_.save(s.scalars);
     s.config = to_toml(cfg_);

@@ -6,69 +6,37 @@
 
 namespace granhydro {
 
+// The clock, the totals, the layer statistics, the counters, and how the step went.
 std::vector<std::string> history_columns() {
-  return {"step",
-          "time",
-          "cycle",
-          "dt",
-          "mass",
-          "momentum_x",
-          "momentum_y",
-          "momentum_z",
-          "energy",
-          "kinetic",
-          "ma_1pct",
-          "ma_max_1pct",
-          "dpdz_1pct",
-          "dpdx_1pct",
-          "ux_mass_mean",
-          "ux_layer_mean",
-          "z_cm",
-          "plate_force",
-          "nu_floor_cells",
-          "floor_mass_added",
-          "floor_energy_added",
-          "T_floor_cells",
-          "cap_cells",
-          "fallback_cells",
-          "step_retries",
-          "sts_stages",
-          "dt_bound"};
+  std::vector<std::string> c{"step", "time", "cycle", "dt"};
+  for (const Named<Totals>& f : kTotalsSums) c.push_back(f.name);
+  for (const char* name :
+       {"ma_1pct", "ma_max_1pct", "dpdz_1pct", "dpdx_1pct", "ux_mass_mean", "ux_layer_mean", "z_cm", "plate_force"})
+    c.push_back(name);
+  for (const CounterField& f : kCounterFields) c.push_back(f.column);
+  c.push_back("sts_stages");
+  c.push_back("dt_bound");
+  return c;
 }
 
 std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
-  const Totals t = sim.totals();
+  Totals t = sim.totals();
   const Counters& c = sim.counters();
   const StepDiagnostics& d = sim.state_diagnostics();
   const double ma = d.ma_1pct;
   using C = CsvCell;
-  return {C::count(double(sim.steps())),
-          C::exact(sim.time()),
-          C::digits_of(sim.plate().cycles(sim.time()), 9),
-          C::digits_of(sim.last_dt(), 9),
-          C::exact(t.mass),
-          C::digits_of(t.momentum[0], 9),
-          C::digits_of(t.momentum[1], 9),
-          C::digits_of(t.momentum[2], 9),
-          C::exact(t.energy),
-          C::digits_of(t.kinetic, 9),
-          C::digits_of(ma, 6),
-          C::digits_of(std::fmax(ma, ma_max), 6),
-          C::digits_of(d.dpdz_1pct, 9),
-          C::digits_of(d.dpdx_1pct, 9),
-          C::digits_of(d.ux_mass, 9),
-          C::digits_of(d.ux_layer, 9),
-          C::digits_of(d.z_cm, 9),
-          C::digits_of(d.plate_force, 9),
-          C::count(c.nu_floor_cells),
-          C::digits_of(c.mass_added, 9),
-          C::digits_of(c.energy_added, 9),
-          C::count(c.T_floor_cells),
-          C::count(c.cap_cells),
-          C::count(c.fallback_cells),
-          C::count(c.step_retries),
-          C::count(sim.last_step().sts_stages),
-          C::text(step_bound_name(sim.last_step().bound))};
+  std::vector<CsvCell> row{C::count(double(sim.steps())), C::exact(sim.time()),
+                           C::digits_of(sim.plate().cycles(sim.time()), 9), C::digits_of(sim.last_dt(), 9)};
+  for (const Named<Totals>& f : kTotalsSums) row.push_back(C::digits_of(f.at(t), f.digits));
+  for (const CsvCell& cell : {C::digits_of(ma, 6), C::digits_of(std::fmax(ma, ma_max), 6), C::digits_of(d.dpdz_1pct, 9),
+                              C::digits_of(d.dpdx_1pct, 9), C::digits_of(d.ux_mass, 9), C::digits_of(d.ux_layer, 9),
+                              C::digits_of(d.z_cm, 9), C::digits_of(d.plate_force, 9)})
+    row.push_back(cell);
+  for (const CounterField& f : kCounterFields)
+    row.push_back(f.amount ? C::digits_of(c.*f.member, 9) : C::count(c.*f.member));
+  row.push_back(C::count(sim.last_step().sts_stages));
+  row.push_back(C::text(step_bound_name(sim.last_step().bound)));
+  return row;
 }
 
 std::vector<std::string> cycle_columns() {

@@ -124,25 +124,12 @@ void Simulation::refresh_primitives(double t, Counters& tally, double weight, bo
   }
   // The messages travel during the reduction below (and, in_flight, the first fluxes).
   begin_ghosts(t);
-  if (comm_.size() > 1) {  // every rank stops on a bad cell anywhere, and counts every floor
-    double v[6] = {r.bad_cells, r.nu_floor_cells, r.mass_added, r.T_floor_cells, r.energy_added, r.cap_cells};
-    comm_.sum(v, 6);
-    r.bad_cells = v[0];
-    r.nu_floor_cells = v[1];
-    r.mass_added = v[2];
-    r.T_floor_cells = v[3];
-    r.energy_added = v[4];
-    r.cap_cells = v[5];
-  }
+  reduce_over_ranks(kFloorReportSums, r, &Communicator::sum, comm_);
   if (r.bad_cells > 0) {
     finish_ghosts();
     fail_bad_state("primitives");
   }
-  tally.nu_floor_cells += r.nu_floor_cells;
-  tally.mass_added += weight * r.mass_added;
-  tally.T_floor_cells += r.T_floor_cells;
-  tally.energy_added += weight * r.energy_added;
-  tally.cap_cells += r.cap_cells;
+  feed(tally, r, kFloorFeeds, weight);
   if (!in_flight) finish_ghosts();
 }
 
@@ -214,10 +201,9 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   if (!cfg_.grid.periodic_z && fields_.grid.active(2)) {
     // The wall fluxes of this stage enter the step with the stage's weight in the RK combination.
     KernelTimes::Scope s(times_, "diagnostics");
-    double w[2] = {0, 0};
-    wall_forces_over_ranks(w);
-    plate += flux_weight * w[0];
-    ceiling += flux_weight * w[1];
+    const WallForces w = wall_forces_over_ranks();
+    plate += flux_weight * w.plate;
+    ceiling += flux_weight * w.ceiling;
   }
   return ok;
 }
@@ -306,12 +292,7 @@ double Simulation::step(double dt_cap) {
       // equal to round-off): so W is a function of U alone and a restart continues bit for bit.
       // The split step's density has not changed since its last pass (after H): g0's pow is reused.
       refresh_primitives(t_ + dt, tally, 1.0, false, true);
-      counters_.nu_floor_cells += tally.nu_floor_cells;
-      counters_.mass_added += tally.mass_added;
-      counters_.T_floor_cells += tally.T_floor_cells;
-      counters_.energy_added += tally.energy_added;
-      counters_.cap_cells += tally.cap_cells;
-      counters_.fallback_cells += tally.fallback_cells;
+      counters_ += tally;
       break;
     }
     // The first-order fallback is positivity-preserving only under its CFL condition on the
@@ -355,30 +336,20 @@ void Simulation::advance_steps(long n) {
 
 Totals Simulation::totals() const {
   Totals t = granhydro::totals(fields_);
-  if (comm_.size() > 1) {
-    double v[6] = {t.mass, t.momentum[0], t.momentum[1], t.momentum[2], t.energy, t.kinetic};
-    comm_.sum(v, 6);
-    t = Totals{v[0], {v[1], v[2], v[3]}, v[4], v[5]};
-  }
+  reduce_over_ranks(kTotalsSums, t, &Communicator::sum, comm_);
   return t;
 }
 
-void Simulation::wall_forces_over_ranks(double w[2]) const {
-  const WallForces f = wall_forces(fields_);
-  w[0] = f.plate;
-  w[1] = f.ceiling;
-  comm_.sum(w, 2);
+WallForces Simulation::wall_forces_over_ranks() const {
+  WallForces f = wall_forces(fields_);
+  reduce_over_ranks(kWallForceSums, f, &Communicator::sum, comm_);
+  return f;
 }
 
 StepLimits Simulation::limits_over_ranks(StepLimits l) const {
-  if (comm_.size() > 1) {  // minima and maxima: exact, so dt is the serial run's
-    double v[4] = {l.acoustic, l.viscous, l.thermal, l.cooling};
-    comm_.min(v, 4);
-    comm_.max(l.rate, 3);
-    l.acoustic = v[0];
-    l.viscous = v[1];
-    l.thermal = v[2];
-    l.cooling = v[3];
+  if (comm_.size() > 1) {
+    reduce_over_ranks(kStepLimitMinima, l, &Communicator::min, comm_);
+    reduce_over_ranks(kStepRateMaxima, l, &Communicator::max, comm_);
     l.positivity = 1.0 / (l.rate[0] + l.rate[1] + l.rate[2]);
   }
   return l;

@@ -1,6 +1,7 @@
 // The split step of RKL2 super-time-stepping (numerics/super_time_step.hpp):
 // C(dt/2) P(dt/2) H(dt) P(dt/2) C(dt/2), symmetric, so second order (Strang).
 #include <cmath>
+#include <iterator>
 
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/simulation.hpp"
@@ -33,13 +34,9 @@ void Simulation::collisional_cooling_substep(double t, double tau, Counters& tal
     KernelTimes::Scope s(times_, "cooling");
     r = collisional_cooling(fields_, tau, cfg_.floors.T_floor);
   }
-  double counts[2] = {r.T_floor_cells, r.energy_added};
-  comm_.sum(counts, 2);
-  r.T_floor_cells = counts[0];
-  r.energy_added = counts[1];
+  reduce_over_ranks(kStageReportSums, r, &Communicator::sum, comm_);
   // Cooling keeps T > 0; a cell it takes below the floor is raised to it, counted.
-  tally.T_floor_cells += r.T_floor_cells;
-  tally.energy_added += r.energy_added;
+  feed(tally, r, kStageFeeds, 1.0);
   if (ghosts) fill_ghosts(t);
 }
 
@@ -88,18 +85,20 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     }
     // One reduction a stage for both: the stage's counts (every rank retakes the step together)
     // and the wall forces.
-    double sums[5] = {r.inadmissible, r.T_floor_cells, r.energy_added, f.plate, f.ceiling};
-    comm_.sum(sums, walls ? 5 : 3);
-    r = Rkl2StageReport{sums[0], sums[1], sums[2]};
+    double sums[5];
+    int n = pack(kStageReportSums, r, sums);
+    if (walls) n += pack(kWallForceSums, f, sums + n);
+    comm_.sum(sums, n);
+    unpack(kStageReportSums, r, sums);
     if (walls) {
-      plate_sum.add(j, sums[3]);
-      ceiling_sum.add(j, sums[4]);
+      unpack(kWallForceSums, f, sums + std::size(kStageReportSums));
+      plate_sum.add(j, f.plate);
+      ceiling_sum.add(j, f.ceiling);
     }
     if (r.inadmissible > 0) return false;
     rkl2_rotate(fields_);
     // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.
-    tally.T_floor_cells += r.T_floor_cells;
-    tally.energy_added += rkl2_survival(s, j) * r.energy_added;
+    feed(tally, r, kStageFeeds, rkl2_survival(s, j));
     begin_ghosts(t);  // the next stage's fluxes land them
   }
   finish_ghosts();

@@ -15,6 +15,7 @@
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/kernel_timer.hpp"
 #include "granhydro/driver/solver_error.hpp"
+#include "granhydro/driver/tallies.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/timestep.hpp"
@@ -22,16 +23,6 @@
 #include "granhydro/parallel/decomposition.hpp"
 
 namespace granhydro {
-
-// Accumulated since the start of the run (and carried through checkpoints).
-// Mass and energy are what actually entered the state: a floor applied between RK stages counts
-// with the weight the final combination gives it (1/2 for SSP-RK2), so mass_added is the measured
-// change of the total mass. Cell counts are events (every cell raised, at every stage).
-struct Counters {
-  double nu_floor_cells = 0, mass_added = 0, T_floor_cells = 0, energy_added = 0, cap_cells = 0;
-  double fallback_cells = 0;  // cell updates redone first-order by the positivity fallback
-  double step_retries = 0;    // steps retaken with half the dt (fallback still inadmissible)
-};
 
 // How the last step went.
 struct StepInfo {
@@ -150,7 +141,7 @@ class Simulation {
   [[noreturn]] void fail_bad_state(const char* where);
 
   // Reductions over the ranks of a decomposed run (identities on one rank).
-  void wall_forces_over_ranks(double w[2]) const;  // plate, ceiling
+  WallForces wall_forces_over_ranks() const;
   StepLimits limits_over_ranks(StepLimits l) const;
   // This rank's block of an interior array of the whole grid (nvar x cells) and back.
   std::vector<double> gather_whole(const std::vector<double>& block, int nvar, bool root_only = false) const;
