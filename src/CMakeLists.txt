@@ -39,6 +39,7 @@ set(GRANHYDRO_KERNEL_SOURCES
   driver/split_step.cpp
   driver/campaign.cpp
   driver/campaign_logs.cpp
+  driver/schedule.cpp
   driver/eos_program.cpp
   driver/memory.cpp
   driver/kokkos_session.cpp

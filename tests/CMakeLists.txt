@@ -67,6 +67,7 @@ granhydro_add_tests(unit_tests unit 120
   unit/test_primitives.cpp
   unit/test_row_kernels.cpp
   unit/test_box_ghosts.cpp
+  unit/test_schedule.cpp
   unit/test_tallies.cpp
 )
 

@@ -1,6 +1,7 @@
-// The campaign (driver/campaign.hpp): the schedule of snapshots, checkpoints, history and cycle
-// rows around the simulation's steps, and the console reports. What the program does with the
-// outcome (exit codes, signals, the output folder) is src/app/'s.
+// The campaign (driver/campaign.hpp): the simulation stepped to what its schedule says is due
+// (driver/schedule.hpp), the snapshots, checkpoints, history and cycle rows written then, and the
+// console reports. What the program does with the outcome (exit codes, signals, the output
+// folder) is src/app/'s.
 #include "granhydro/driver/campaign.hpp"
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "granhydro/config/layer_mass.hpp"
 #include "granhydro/diagnostics/snapshot_fields.hpp"
 #include "granhydro/driver/campaign_logs.hpp"
+#include "granhydro/driver/schedule.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/io/csv_log.hpp"
 #include "granhydro/io/snapshot.hpp"
@@ -46,21 +48,18 @@ Decomposition layout_of(const SimConfig& cfg, const CampaignOptions& opt, const 
   }
 }
 
-// The time of event m of a periodic schedule with spacing `every`, and the first m after time t.
-long next_index(double t, double every) { return long(std::floor(t / every * (1 + 1e-12))) + 1; }
-
 class Runner {
  public:
   Runner(const SimConfig& cfg, const CampaignOptions& opt, const CheckpointState* restart)
-      : cfg_(cfg),
-        opt_(opt),
+      : opt_(opt),
         world_(Communicator::world()),
         root_(world_.root()),
-        sim_(cfg_, layout_of(cfg_, opt_, world_), world_),
-        dir_(cfg_.output.dir) {
-    const Plate& pl = sim_.plate();
-    period_ = pl.period();
-    t_end_ = cfg_.run.t_end > 0 ? cfg_.run.t_end : cfg_.run.cycles * period_;
+        sim_(cfg, layout_of(cfg, opt_, world_), world_),
+        dir_(cfg.output.dir),
+        period_(sim_.plate().period()),
+        t_end_(cfg.run.t_end > 0 ? cfg.run.t_end : cfg.run.cycles * period_),
+        schedule_(cfg.output, period_, t_end_),
+        config_text_(to_toml(cfg)) {
     if (restart) {
       const auto& s = restart->scalars;
       auto get = [&s](const char* k) {
@@ -79,16 +78,16 @@ class Runner {
       if (root_) read_series();
       ma_since_history_ = get("ma_since_history");
       // a checkpoint without the key (older) gets the weight of its own state
-      const double w = s.count("layer_weight") ? get("layer_weight") : sim_.totals().mass * cfg_.drive.g;
+      const double w = s.count("layer_weight") ? get("layer_weight") : sim_.totals().mass * cfg.drive.g;
       stats_ = CycleStats(period_, w);
       const auto named = [&get](const std::string& k) { return get(k.c_str()); };
       stats_.restore(named, c.fallback_cells);
       summary_.restore(named);
     } else {
-      stats_ = CycleStats(period_, sim_.totals().mass * cfg_.drive.g);
+      stats_ = CycleStats(period_, sim_.totals().mass * cfg.drive.g);
     }
     // the per-step layer statistics (three or four reductions a step) only where they are written
-    sim_.set_per_step_diagnostics(period_ > 0 || cfg_.output.history_steps > 0);
+    sim_.set_per_step_diagnostics(period_ > 0 || cfg.output.history_steps > 0);
     // a restart keeps the rows up to its checkpoint (later ones were not reached); rank 0's files
     if (!root_) return;
     history_ =
@@ -98,84 +97,31 @@ class Runner {
                                          restart ? double(stats_.current().cycle) : -1.0);
   }
 
+  // Step, then whatever is due.
   CampaignResult run() {
     const auto t0 = Clock::now();
-    auto last_progress = t0;
     const double t_start = sim_.time();
     const long step_start = sim_.steps();
-    const OutputConfig& o = cfg_.output;
-    const bool phased = o.snapshot_phase > 0 && period_ > 0;
-    const bool ckpt_timed = o.checkpoint_cycles > 0 && period_ > 0;
     if (sim_.steps() == 0) {
-      if (phased && o.snapshot_from <= 0) snapshot();
-      if (o.history_steps > 0) write_history();
+      if (schedule_.snapshot_at_start()) snapshot();
+      if (schedule_.history_at_start()) write_history();
     }
     print_start();
     CampaignResult result;
-    const auto finished = [&] {
-      return !(sim_.time() < t_end_) || (cfg_.run.max_steps > 0 && sim_.steps() >= cfg_.run.max_steps);
-    };
     while (!finished()) {
-      double target = t_end_;
-      double t_snap = 1e300, t_ckpt = 1e300;
-      if (phased) {
-        const double every = o.snapshot_phase * period_;
-        long m = next_index(sim_.time(), every);
-        if (m * o.snapshot_phase < o.snapshot_from) m = long(std::ceil(o.snapshot_from / o.snapshot_phase - 1e-9));
-        if (m * o.snapshot_phase < o.snapshot_to) t_snap = m * every;
-      }
-      if (ckpt_timed) t_ckpt = next_index(sim_.time(), o.checkpoint_cycles * period_) * o.checkpoint_cycles * period_;
-      target = std::fmin(target, std::fmin(t_snap, t_ckpt));
-      sim_.step_towards(target);
+      sim_.step_towards(schedule_.plan(sim_.time()));
+      tally_step();
       const double t = sim_.time();
-      ma_since_history_ = std::fmax(ma_since_history_, sim_.diagnostics().ma_1pct);
-      run_steps_.add(sim_.last_dt_taken(), sim_.last_step().sts_stages, sim_.last_step().bound);
-      if (period_ > 0 && stats_.add(t, sim_.last_dt_taken(), sim_.diagnostics(), sim_.counters().fallback_cells,
-                                    sim_.last_step().sts_stages, sim_.last_step().bound)) {
-        summary_.add(stats_.done());
-        if (root_) {
-          cycles_->write(cycle_row(stats_.done()));
-          write_cycle_summary();
-        }
-      }
-      // an event that coincides with the end time (up to round-off) still happens
-      const double tol = 1e-9 * std::fmax(period_, 1.0);
-      if (std::fabs(t - t_snap) <= tol) snapshot();
-      if (o.snapshot_steps > 0 && sim_.steps() % o.snapshot_steps == 0) snapshot();
-      if (o.history_steps > 0 && sim_.steps() % o.history_steps == 0) write_history();
-      if (std::fabs(t - t_ckpt) <= tol && t < t_end_) checkpoint();
-      if (root_ && !opt_.quiet && seconds_since(last_progress) >= o.progress_s) {
-        last_progress = Clock::now();
-        progress(t_start, step_start, t0);
-      }
-      // A signal or the wall clock stops every rank at the same step (mpirun forwards the signal
-      // to each, not at the same instant; their clocks differ): the largest over the ranks.
-      double stop[2] = {opt_.stop_request ? double(*opt_.stop_request) : 0.0,
-                        o.wall_limit_s > 0 && seconds_since(t0) >= o.wall_limit_s ? 1.0 : 0.0};
-      if (world_.size() > 1) world_.max(stop, 2);
-      if (stop[0] != 0) {
-        const int sig = int(stop[0]);
-        checkpoint();
-        if (root_)
-          std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n  %s\n", sig,
-                       ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
-        result = {CampaignEnd::stop_request, sig};
-        break;
-      }
-      if (stop[1] != 0 && !finished()) {
-        checkpoint();
-        if (root_)
-          std::fprintf(stderr,
-                       "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
-                       "continue with\n  %s\n",
-                       o.wall_limit_s, ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
-        result.end = CampaignEnd::wall_limit;
-        break;
-      }
+      for (int n = schedule_.snapshots_due(t, sim_.steps()); n > 0; --n) snapshot();
+      if (schedule_.history_due(sim_.steps())) write_history();
+      if (schedule_.checkpoint_due(t)) checkpoint();
+      if (root_ && !opt_.quiet && schedule_.progress_due(seconds_since(t0))) progress(t_start, step_start, t0);
+      result = stop_if_asked(seconds_since(t0));
+      if (result.end != CampaignEnd::finished) break;
     }
     if (result.end == CampaignEnd::finished) {
       // history first: the checkpoint then carries the per-step maximum already written
-      if (o.history_steps > 0 && sim_.steps() % o.history_steps != 0) write_history();
+      if (schedule_.history_at_end(sim_.steps())) write_history();
       checkpoint();
     }
     summary(seconds_since(t0), sim_.steps() - step_start, result.end == CampaignEnd::finished);
@@ -183,6 +129,54 @@ class Runner {
   }
 
  private:
+  const SimConfig& cfg() const { return sim_.config(); }
+  bool finished() const {
+    return !(sim_.time() < t_end_) || (cfg().run.max_steps > 0 && sim_.steps() >= cfg().run.max_steps);
+  }
+
+  // What every step adds to: the largest Ma since the last history row, this process's step
+  // tally, and the cycle in progress (its row, when the step closes it).
+  void tally_step() {
+    const StepInfo& step = sim_.last_step();
+    ma_since_history_ = std::fmax(ma_since_history_, sim_.diagnostics().ma_1pct);
+    run_steps_.add(sim_.last_dt_taken(), step.sts_stages, step.bound);
+    if (period_ > 0 && stats_.add(sim_.time(), sim_.last_dt_taken(), sim_.diagnostics(), sim_.counters().fallback_cells,
+                                  step.sts_stages, step.bound)) {
+      summary_.add(stats_.done());
+      if (root_) {
+        cycles_->write(cycle_row(stats_.done()));
+        write_cycle_summary();
+      }
+    }
+  }
+
+  // A signal or the wall clock stops every rank at the same step (mpirun forwards the signal to
+  // each, not at the same instant; their clocks differ): the largest over the ranks. Either
+  // writes a checkpoint first; `finished` when neither asks.
+  CampaignResult stop_if_asked(double wall) {
+    double stop[2] = {opt_.stop_request ? double(*opt_.stop_request) : 0.0,
+                      schedule_.wall_limit_reached(wall) ? 1.0 : 0.0};
+    if (world_.size() > 1) world_.max(stop, 2);
+    if (stop[0] != 0) {
+      const int sig = int(stop[0]);
+      checkpoint();
+      if (root_)
+        std::fprintf(stderr, "granhydro: signal %d: checkpoint written to %s at step %ld; continue with\n  %s\n", sig,
+                     ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
+      return {CampaignEnd::stop_request, sig};
+    }
+    if (stop[1] != 0 && !finished()) {
+      checkpoint();
+      if (root_)
+        std::fprintf(stderr,
+                     "granhydro: wall-time limit of %g s reached: checkpoint written to %s at step %ld; "
+                     "continue with\n  %s\n",
+                     cfg().output.wall_limit_s, ckpt_path_.c_str(), sim_.steps(), resume_hint().c_str());
+      return {CampaignEnd::wall_limit, 0};
+    }
+    return {};
+  }
+
   std::string resume_hint() const {
     return opt_.resume_hint.empty() ? "granhydro run --restart " + ckpt_path_ : opt_.resume_hint;
   }
@@ -216,11 +210,11 @@ class Runner {
     }
     if (p.driven())
       std::printf("  plate: Gamma %.3g, f* %.3g, f %.4g, A %.4g, period %.4g; running to cycle %.4g (t = %.5g)\n",
-                  p.Gamma, cfg_.drive.fstar, p.f, p.A, period_, t_end_ / period_, t_end_);
+                  p.Gamma, cfg().drive.fstar, p.f, p.A, period_, t_end_ / period_, t_end_);
     else
       std::printf("  no plate drive; running to t = %.5g\n", t_end_);
-    if (cfg_.problem.name == ProblemKind::shaken_layer && cfg_.init.profile == InitProfile::hydrostatic)
-      std::printf("  layer: %s\n", describe_layer_mass(cfg_.drive).c_str());
+    if (cfg().problem.name == ProblemKind::shaken_layer && cfg().init.profile == InitProfile::hydrostatic)
+      std::printf("  layer: %s\n", describe_layer_mass(cfg().drive).c_str());
     std::fflush(stdout);
   }
 
@@ -285,7 +279,7 @@ class Runner {
     m.plate_z = p.height(m.time);
     m.plate_v = p.velocity(m.time);
     m.g_eff = p.gravity(m.time);
-    m.config = to_toml(cfg_);
+    m.config = config_text_;
     m.version = version_string();
     return m;
   }
@@ -293,7 +287,7 @@ class Runner {
   void snapshot() {
     char name[64];
     std::snprintf(name, sizeof name, "snap_%06ld.h5", snap_index_);
-    auto fields = snapshot_fields(sim_.fields(), cfg_.granular);
+    auto fields = snapshot_fields(sim_.fields(), cfg().granular);
     ++snap_index_;
     if (by_blocks_) {
       write_snapshot_block(dir_ + "/" + name, file_block(), meta(), fields);  // collective
@@ -340,7 +334,7 @@ class Runner {
     s.scalars["ma_since_history"] = ma_since_history_;
     stats_.save(s.scalars);
     summary_.save(s.scalars);
-    s.config = to_toml(cfg_);
+    s.config = config_text_;
     s.version = version_string();
     if (by_blocks_)
       write_checkpoint_block(dir_ + "/checkpoint.h5", file_block(), s);  // collective
@@ -355,7 +349,6 @@ class Runner {
     return granhydro::file_block(sim_.fields().grid, sim_.whole_grid(), world_.fortran_handle());
   }
 
-  SimConfig cfg_;
   CampaignOptions opt_;
   Communicator world_;
   bool root_;  // rank 0 (the only one without MPI): it writes the text files and the console lines
@@ -365,15 +358,17 @@ class Runner {
   Simulation sim_;
   std::string dir_;
   double period_ = 0, t_end_ = 0;
+  Schedule schedule_;
+  const std::string config_text_;  // the resolved configuration (TOML), into every snapshot and checkpoint
   long snap_index_ = 0;
   std::vector<SeriesEntry> series_;
   std::unique_ptr<CsvLog> history_;
   std::unique_ptr<CsvLog> cycles_;
   CycleStats stats_;
-  CycleSummary summary_{cfg_.output.summary_cycles};  // the last N completed cycles
-  StepTally run_steps_;                               // the steps of this process, for the summary
-  double ma_since_history_ = 0;                       // the largest per-step 1%-mass Ma since the last history line
-  std::string ckpt_path_;                             // the last checkpoint written, empty before the first
+  CycleSummary summary_{sim_.config().output.summary_cycles};  // the last N completed cycles
+  StepTally run_steps_;                                        // the steps of this process, for the summary
+  double ma_since_history_ = 0;  // the largest per-step 1%-mass Ma since the last history line
+  std::string ckpt_path_;        // the last checkpoint written, empty before the first
 };
 
 }  // namespace
