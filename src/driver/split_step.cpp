@@ -85,7 +85,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     }
     // One reduction a stage for both: the stage's counts (every rank retakes the step together)
     // and the wall forces.
-    double sums[5];
+    double sums[std::size(kStageReportSums) + std::size(kWallForceSums)];
     int n = pack(kStageReportSums, r, sums);
     if (walls) n += pack(kWallForceSums, f, sums + n);
     comm_.sum(sums, n);
