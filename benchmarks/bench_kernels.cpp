@@ -135,7 +135,7 @@ BENCHMARK(BM_UpdateStage)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_StepLimits(benchmark::State& st) {
   Simulation& s = state();
-  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true));
+  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), true, true));
   report(st, s.grid().cells(), 8.0 * 8);
 }
 BENCHMARK(BM_StepLimits)->UseRealTime()->Unit(benchmark::kMicrosecond);

@@ -154,7 +154,7 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
     });
   }
   kernel("BM_StepLimits", 8.0 * 8,
-         [](Simulation& s) { benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true)); });
+         [](Simulation& s) { benchmark::DoNotOptimize(step_limits(s.fields(), true, true)); });
 }
 
 // STREAM's triad in the same run (stream_triad.hpp).

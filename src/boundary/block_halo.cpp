@@ -80,7 +80,9 @@ void BlockHalo::post(const Array4& a, Messages& m, int dir, int o1_first, int o1
   const int upper = dir == 0 ? d.rank_at(d.cx() + 1, d.cy()) : d.rank_at(d.cx(), d.cy() + 1);
   using Range = std::pair<long, long>;
   const Range low(0L, count), high(count, 2 * count), both(0L, 2 * count);
-  // Buffer halves: [0, count) the lower side's slab, [count, 2 count) the upper side's.
+  // Buffer halves: [0, count) the lower side's slab, [count, 2 count) the upper side's. The packs
+  // and unpacks index the message buffer, not a box of cells (mesh/loops.hpp): one buffer slot per
+  // variable and ghost cell, in the order the neighbour unpacks them.
   // Sent: the lowest interior slab [gh, 2 gh) down, the highest [n, n + gh) up.
   Kokkos::parallel_for("halo_pack", Policy(0, count),
                        SlabCopy{a, Kokkos::subview(m.send, low), dir, gh, gh, e0, o1_count, o1_first, true});

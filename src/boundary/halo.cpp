@@ -58,9 +58,11 @@ void PeriodicHalo::wrap_columns(const Array4& a, const Box& c) const {
       b1 = c.i0;
       e1 = c.ni;
     }
-    PeriodicWrap k{a, dir, dims[dir], ghosts[dir], b0, b1, e0, e1};
+    const PeriodicWrap wrap{a, dir, dims[dir], ghosts[dir], b0, b1, e0, e1};
     const char* names[3] = {"halo_x", "halo_y", "halo_z"};
-    Kokkos::parallel_for(names[dir], Policy(0, long(nvar) * e0 * e1 * 2 * ghosts[dir]), k);
+    // Not through mesh/loops.hpp: the index runs over every variable and the ghost layers on both
+    // sides of one direction (a box of cells only for a single variable and side).
+    Kokkos::parallel_for(names[dir], Policy(0, long(nvar) * e0 * e1 * 2 * ghosts[dir]), wrap);
   }
 }
 

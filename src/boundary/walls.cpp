@@ -35,8 +35,10 @@ void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls
 
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& c) {
   if (grid.gz == 0 || c.ni == 0 || c.nj == 0) return;
-  MirrorWalls k{W, grid.nz, grid.gz, c.i0, c.j0, c.nj, c.ni, WallMirror::of(walls, grid, g_eff)};
-  Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * c.nj * c.ni), k);
+  const MirrorWalls mirror{W, grid.nz, grid.gz, c.i0, c.j0, c.nj, c.ni, WallMirror::of(walls, grid, g_eff)};
+  // Not through mesh/loops.hpp: the index runs over the ghost layers below the plate and above the
+  // ceiling, two boxes apart, each ghost decoded with its layer and side (what the rule needs).
+  Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * c.nj * c.ni), mirror);
 }
 
 }  // namespace granhydro

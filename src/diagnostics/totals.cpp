@@ -5,17 +5,15 @@
 #include <cmath>
 
 #include "granhydro/diagnostics/mass_percentile.hpp"
+#include "granhydro/mesh/loops.hpp"
 
 namespace granhydro {
 namespace {
 
 struct SumTotals {
   Array4 U;
-  Box box;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& m, double& px, double& py, double& pz, double& e,
-                                         double& ek) const {
-    int k, j, i;
-    box.index(id, k, j, i);
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& m, double& px, double& py,
+                                         double& pz, double& e, double& ek) const {
     const double n = U(IDN, k, j, i);
     m += n;
     px += U(IMX, k, j, i);
@@ -52,14 +50,14 @@ struct OneQuantity {
 };
 
 // The z-momentum flux through the plate and ceiling faces: the force each wall exerts on the
-// grains (per face area; >= 0 means pushing, since a wall can only push).
+// grains (per face area; >= 0 means pushing, since a wall can only push). Walked over the plate's
+// faces; the ceiling's face above each is nz faces up.
 struct SumWallFlux {
   Array4 Fz;
-  int kbot, ktop, i0, j0, ni;
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& bottom, double& top) const {
-    const int i = i0 + int(id % ni), j = j0 + int(id / ni);
-    bottom += Fz(IMZ, kbot, j, i);
-    top += Fz(IMZ, ktop, j, i);
+  int nz;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& bottom, double& top) const {
+    bottom += Fz(IMZ, k, j, i);
+    top += Fz(IMZ, k + nz, j, i);
   }
 };
 
@@ -69,9 +67,10 @@ WallForces wall_forces(const Fields& f) {
   const Grid& gr = f.grid;
   WallForces w;
   if (!gr.active(2)) return w;
-  const Box in = gr.interior();
-  SumWallFlux k{f.F[2], gr.gz, gr.gz + gr.nz, in.i0, in.j0, in.ni};
-  Kokkos::parallel_reduce("wall_forces", Policy(0, long(in.ni) * in.nj), k, w.plate, w.ceiling);
+  Box plate = gr.interior();
+  plate.nk = 1;
+  // reduce_each_flat_cell: the order of summation the history's plate force has always had
+  reduce_each_flat_cell("wall_forces", plate, SumWallFlux{f.F[2], gr.nz}, w.plate, w.ceiling);
   const double area = gr.dx * gr.dy;
   w.plate *= area;
   w.ceiling *= area;
@@ -80,9 +79,9 @@ WallForces wall_forces(const Fields& f) {
 
 Totals totals(const Fields& f) {
   Totals t;
-  SumTotals k{f.U, f.grid.interior()};
-  Kokkos::parallel_reduce("totals", Policy(0, k.box.size()), k, t.mass, t.momentum[0], t.momentum[1], t.momentum[2],
-                          t.energy, t.kinetic);
+  // reduce_each_flat_cell: the order of summation the history's totals have always had
+  reduce_each_flat_cell("totals", f.grid.interior(), SumTotals{f.U}, t.mass, t.momentum[0], t.momentum[1],
+                        t.momentum[2], t.energy, t.kinetic);
   const double vol = f.grid.cell_volume();
   t.mass *= vol;
   for (double& p : t.momentum) p *= vol;

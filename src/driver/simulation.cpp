@@ -250,7 +250,7 @@ double Simulation::choose_dt(double dt_cap, double& dt_free) {
   const NumericsConfig& nc = cfg_.numerics;
   {
     KernelTimes::Scope s(times_, "step_limits");
-    limits_ = limits_over_ranks(step_limits(fields_, cfg_.granular, nc.transport, nc.collisional_loss, split_));
+    limits_ = limits_over_ranks(step_limits(fields_, nc.transport, nc.collisional_loss, split_));
   }
   // The candidates, smallest wins (ties: the first named).
   double dt = nc.cfl * limits_.acoustic;

@@ -53,7 +53,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   StepLimits lim = limits_;
   if (!first_half) {
     KernelTimes::Scope s(times_, "step_limits");
-    lim = limits_over_ranks(step_limits(fields_, cfg_.granular, true, false, true));
+    lim = limits_over_ranks(step_limits(fields_, true, false, true));
   }
   const double dt_euler = nc.cfl_diffusive * std::fmin(lim.viscous, lim.thermal);
   const int s = nc.sts_fixed_stages > 0 ? nc.sts_fixed_stages : rkl2_stages(tau / dt_euler);

@@ -12,31 +12,27 @@ namespace {
 template <class C>
 struct ConsToPrim {
   Array4 U, W, cache;
-  Box box;
   Granular g;
   double n_floor, T_floor, vol;
   bool reuse;  // take x from the cache where n is the cached one
 
-  // Host backends: one (k, j) row per iteration, so no index is decoded per cell (two 64-bit
-  // divisions per cell were a third of this kernel) and the counters are summed in registers.
-  // Device backends: one flat index per cell (coalesced), as in mesh/loops.hpp.
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, double& nu_cells, double& mass, double& T_cells,
-                                         double& energy, double& cap, double& bad) const {
-    if constexpr (kHostLoops) {
-      const int r = int(idx), j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-      double c[6] = {0, 0, 0, 0, 0, 0};
-      row(k, j, c);
-      nu_cells += c[0];
-      mass += c[1];
-      T_cells += c[2];
-      energy += c[3];
-      cap += c[4];
-      bad += c[5];
-    } else {
-      int k, j, i;
-      box.index(idx, k, j, i);
-      cell(k, j, i, nu_cells, mass, T_cells, energy, cap, bad);
-    }
+  // Host backends: one (k, j) row per launch index (mesh/loops.hpp, reduce_each_row), so no index
+  // is decoded per cell (two 64-bit divisions per cell were a third of this kernel) and the counters
+  // are summed in registers, then added; device backends: one cell per index, counted directly.
+  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1, double& nu_cells, double& mass,
+                                  double& T_cells, double& energy, double& cap, double& bad) const {
+    double c[6] = {0, 0, 0, 0, 0, 0};
+    row_counts(k, j, i0, i1, c);
+    nu_cells += c[0];
+    mass += c[1];
+    T_cells += c[2];
+    energy += c[3];
+    cap += c[4];
+    bad += c[5];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& nu_cells, double& mass,
+                                         double& T_cells, double& energy, double& cap, double& bad) const {
+    cell(k, j, i, nu_cells, mass, T_cells, energy, cap, bad);
   }
 
   // A row on a host backend, in chunks and in four loops, so that the two loops doing the work
@@ -45,9 +41,9 @@ struct ConsToPrim {
   // n, and the cache updated; (3) primitives and cell_eos_below_cap from it,
   // vectorised; (4) the flagged cells again through cell(), which applies floors and counts.
   // (3) gives bit for bit what cell() gives for the cells it keeps.
-  KOKKOS_FORCEINLINE_FUNCTION void row(const int k, const int j, double c[6]) const {
+  KOKKOS_FORCEINLINE_FUNCTION void row_counts(const int k, const int j, const int i0, const int i1, double c[6]) const {
 #if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
+    for (int i = i0; i < i1; ++i) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
 #else
     const ConsToPrim self = *this;  // stores to W cannot alias a local: parameters stay in registers
     const long su = long(U.stride(0)), sw = long(W.stride(0));
@@ -55,7 +51,6 @@ struct ConsToPrim {
     double* const w = &W(0, k, j, 0);
     double* const key = &cache(0, k, j, 0);
     double* const cached_x = &cache(1, k, j, 0);
-    const int i0 = box.i0, i1 = box.i0 + box.ni;
     constexpr int kChunk = 64;
     for (int c0 = i0; c0 < i1; c0 += kChunk) {
       const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
@@ -162,15 +157,12 @@ struct ConsToPrim {
 }  // namespace
 
 FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors, bool reuse_g0) {
-  const Box box = f.grid.interior();
   FloorReport r;
-  const long n = kHostLoops ? long(box.nj) * box.nk : box.size();
   with_closure(g.closure, [&](auto closure) {
     const ConsToPrim<decltype(closure)> kernel{
-        f.U,     f.W, f.eos_cache, box, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume(),
-        reuse_g0};
-    Kokkos::parallel_reduce("primitives", Policy(0, n), kernel, r.nu_floor_cells, r.mass_added, r.T_floor_cells,
-                            r.energy_added, r.cap_cells, r.bad_cells);
+        f.U, f.W, f.eos_cache, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume(), reuse_g0};
+    reduce_each_row("primitives", f.grid.interior(), kernel, r.nu_floor_cells, r.mass_added, r.T_floor_cells,
+                    r.energy_added, r.cap_cells, r.bad_cells);
     return 0;
   });
   return r;

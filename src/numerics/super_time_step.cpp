@@ -155,7 +155,7 @@ struct Rkl2Stage {
   }
 
   // Device backends: one cell per thread.
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
     double a, b, c;
     update(st.cell(k, j, i), a, b, c);
     flagged += a;
@@ -192,27 +192,27 @@ template <bool First, int Active>
 Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
   const Grid& gr = f.grid;
   const double* none = nullptr;
-  const Rkl2Stage<First, Active> k{f.U.data(),
-                                   f.U0.data(),
-                                   gr.active(0) ? f.F[0].data() : none,
-                                   gr.active(1) ? f.F[1].data() : none,
-                                   gr.active(2) ? f.F[2].data() : none,
-                                   f.Y_prev.data(),
-                                   f.M0.data(),
-                                   f.W.data(),
-                                   Strides::of(f.U),
-                                   gr.active(0) ? 1.0 / gr.dx : 0.0,
-                                   gr.active(1) ? 1.0 / gr.dy : 0.0,
-                                   gr.active(2) ? 1.0 / gr.dz : 0.0,
-                                   tau,
-                                   c.mu,
-                                   c.nu,
-                                   c.mu_tilde,
-                                   c.gamma_tilde,
-                                   T_floor,
-                                   gr.cell_volume()};
+  const Rkl2Stage<First, Active> stage{f.U.data(),
+                                       f.U0.data(),
+                                       gr.active(0) ? f.F[0].data() : none,
+                                       gr.active(1) ? f.F[1].data() : none,
+                                       gr.active(2) ? f.F[2].data() : none,
+                                       f.Y_prev.data(),
+                                       f.M0.data(),
+                                       f.W.data(),
+                                       Strides::of(f.U),
+                                       gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                       gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                       gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                       tau,
+                                       c.mu,
+                                       c.nu,
+                                       c.mu_tilde,
+                                       c.gamma_tilde,
+                                       T_floor,
+                                       gr.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_row("rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
+  reduce_each_row("rkl2_stage", gr.interior(), stage, r.inadmissible, r.T_floor_cells, r.energy_added);
   return r;
 }
 
@@ -252,7 +252,7 @@ struct Cooling {
   }
 
   // Device backends: one cell per thread.
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& T_cells, double& energy, double&) const {
     double a, b;
     update(st.cell(k, j, i), a, b);
     T_cells += a;
@@ -290,9 +290,9 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 
 Rkl2StageReport collisional_cooling(const Fields& f, double tau, double T_floor) {
-  const cooling_kernels::Cooling k{f.U.data(), f.W.data(), Strides::of(f.U), tau, T_floor, f.grid.cell_volume()};
+  const cooling_kernels::Cooling cooling{f.U.data(), f.W.data(), Strides::of(f.U), tau, T_floor, f.grid.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_row("collisional_cooling", f.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
+  reduce_each_row("collisional_cooling", f.grid.interior(), cooling, r.T_floor_cells, r.energy_added, r.inadmissible);
   return r;
 }
 

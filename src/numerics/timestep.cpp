@@ -10,10 +10,8 @@ constexpr double kHuge = Kokkos::reduction_identity<double>::min();
 
 struct Limits {
   Array4 W;
-  Box box;
   double idx, idy, idz, sum_idx2;
   bool transport, loss, faces;
-  Granular g;
 
   // sum over the active directions of (c(-1/2) + c(+1/2)) / dx_d^2, with c at a face the mean of
   // its two cells (what the flux kernels use): twice the diagonal of the discrete diffusion
@@ -68,42 +66,28 @@ struct Limits {
     rz = dmax(rz, v[6]);
   }
 
-  // Host backends: one (k, j) row per index, so that no index is decoded per cell; device
-  // backends: one flat index per cell (coalesced), as in mesh/loops.hpp. The minima and maxima are
-  // folded in the cells' order (so the result is the cell-by-cell one, NaNs included).
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
-                                         double& ry, double& rz) const {
-    if constexpr (kHostLoops) {
-      const int r = int(id), j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-      for (int i = box.i0; i < box.i0 + box.ni; ++i) {
-        double v[7];
-        cell(k, j, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
-        fold(ac, vis, th, co, rx, ry, rz, v);
-      }
-    } else {
-      int k, j, i;
-      box.index(id, k, j, i);
-      double v[7];
-      cell(k, j, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
-      fold(ac, vis, th, co, rx, ry, rz, v);
-    }
+  // One cell, folded into the reductions' values (mesh/loops.hpp: reduce_each_cell walks the cells
+  // in order, so the result is the cell-by-cell one, NaNs included).
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& ac, double& vis, double& th,
+                                         double& co, double& rx, double& ry, double& rz) const {
+    double v[7];
+    cell(k, j, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+    fold(ac, vis, th, co, rx, ry, rz, v);
   }
 };
 
 }  // namespace
 
-StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss, bool split) {
+StepLimits step_limits(const Fields& f, bool transport, bool loss, bool split) {
   const Grid& gr = f.grid;
   const double ix = gr.active(0) ? 1.0 / gr.dx : 0.0, iy = gr.active(1) ? 1.0 / gr.dy : 0.0,
                iz = gr.active(2) ? 1.0 / gr.dz : 0.0;
-  Limits k{f.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, g};
+  const Limits limits{f.W, ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split};
   StepLimits s;
   double rx = 0, ry = 0, rz = 0;
-  const long n = kHostLoops ? long(k.box.nj) * k.box.nk : k.box.size();
-  Kokkos::parallel_reduce("step_limits", Policy(0, n), k, Kokkos::Min<double>(s.acoustic),
-                          Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal),
-                          Kokkos::Min<double>(s.cooling), Kokkos::Max<double>(rx), Kokkos::Max<double>(ry),
-                          Kokkos::Max<double>(rz));
+  reduce_each_cell("step_limits", gr.interior(), limits, Kokkos::Min<double>(s.acoustic),
+                   Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal), Kokkos::Min<double>(s.cooling),
+                   Kokkos::Max<double>(rx), Kokkos::Max<double>(ry), Kokkos::Max<double>(rz));
   s.rate[0] = rx;
   s.rate[1] = ry;
   s.rate[2] = rz;

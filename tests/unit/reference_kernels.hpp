@@ -124,7 +124,7 @@ struct Rkl2Stage {
     }
   }
 
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& flagged, double& T_cells, double& energy) const {
     const double n = U(IDN, k, j, i);
     const double mx = stage(IMX, k, j, i, rate(IMX, k, j, i)), my = stage(IMY, k, j, i, rate(IMY, k, j, i)),
                  mz = stage(IMZ, k, j, i, rate(IMZ, k, j, i));
@@ -201,10 +201,8 @@ struct UpdateStage {
 
 struct Limits {
   Array4 W;
-  Box box;
   double idx, idy, idz, sum_idx2;
   bool transport, loss, faces;
-  Granular g;
 
   // sum over the active directions of (c(-1/2) + c(+1/2)) / dx_d^2, with c at a face the mean of
   // its two cells (what the flux kernels use): twice the diagonal of the discrete diffusion
@@ -218,10 +216,8 @@ struct Limits {
     return s;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& ac, double& vis, double& th, double& co, double& rx,
-                                         double& ry, double& rz) const {
-    int k, j, i;
-    box.index(id, k, j, i);
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& ac, double& vis, double& th, double& co,
+                                         double& rx, double& ry, double& rz) const {
     const double n = W(PN, k, j, i), c = W(PC, k, j, i), T = W(PT, k, j, i);
     const double ax = (dabs(W(PVX, k, j, i)) + c) * idx, ay = (dabs(W(PVY, k, j, i)) + c) * idy,
                  az = (dabs(W(PVZ, k, j, i)) + c) * idz;
@@ -251,7 +247,7 @@ struct Cooling {
   Array4 U, W;
   double tau, T_floor, vol;
 
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& T_cells, double& energy, double&) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& T_cells, double& energy, double&) const {
     // r sqrt(T) tau / 2 = (2/(3n)) gamma(n, 1) sqrt(T) tau / 2 = gamma(n, T) tau / (3 n T); W is
     // the cell's (T >= T_floor > 0)
     const double n = W(PN, k, j, i), T = W(PT, k, j, i), gam = W(PGAM, k, j, i);

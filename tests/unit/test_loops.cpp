@@ -1,7 +1,10 @@
-// The loop launcher (mesh/loops.hpp): the pattern follows the execution space, and every cell of a
-// box is visited exactly once whichever pattern runs.
+// The loop launcher (mesh/loops.hpp): the pattern follows the execution space, every cell of a box
+// is visited exactly once whichever pattern runs, and each reduction keeps its order of summation.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
+
+#include <cstring>
+#include <vector>
 
 #include "granhydro/mesh/loops.hpp"
 
@@ -42,5 +45,111 @@ TEST(Loops, EveryCellOfABoxOnce) {
         if (inside) expected += 100 * k + 10 * j + i;
       }
   EXPECT_EQ(sum_each_cell("sum_visits", b, f), expected);
+}
+
+// A value per cell whose sum depends on the order it is taken in: the 1s are lost against 1e16
+// unless they meet each other first.
+KOKKOS_INLINE_FUNCTION double ordered_value(int k, int j, int i) {
+  const int c = (k * 7 + j) * 11 + i;
+  return c % 5 == 0 ? 1e16 : (c % 5 == 2 ? -1e16 : 1.0 + 1e-3 * c);
+}
+
+struct OrderedSum {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& sum) const { sum += ordered_value(k, j, i); }
+};
+
+// The cells as history.csv has always summed them: one flat index per cell on every backend.
+struct FlatOrderedSum {
+  Box b;
+  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& sum) const {
+    int k, j, i;
+    b.index(id, k, j, i);
+    sum += ordered_value(k, j, i);
+  }
+};
+
+bool same_bytes(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+#if defined(KOKKOS_ENABLE_SERIAL)
+TEST(Loops, EachReductionKeepsItsOrderOfSummation) {
+  const Box b{1, 2, 3, 9, 3, 4};
+  double in_order = 0, by_rows = 0;
+  for (int k = b.k0; k < b.k0 + b.nk; ++k)
+    for (int j = b.j0; j < b.j0 + b.nj; ++j) {
+      double row = 0;
+      for (int i = b.i0; i < b.i0 + b.ni; ++i) {
+        in_order += ordered_value(k, j, i);
+        row += ordered_value(k, j, i);
+      }
+      by_rows += row;
+    }
+  ASSERT_FALSE(same_bytes(in_order, by_rows)) << "the values must tell the two orders apart";
+  double cells = 0, flat = 0;
+  reduce_each_cell<Kokkos::Serial>("ordered_cells", b, OrderedSum{}, cells);
+  reduce_each_flat_cell<Kokkos::Serial>("ordered_flat", b, OrderedSum{}, flat);
+  EXPECT_TRUE(same_bytes(cells, in_order)) << cells << " against " << in_order;
+  EXPECT_TRUE(same_bytes(flat, in_order)) << flat << " against " << in_order;
+  const double rows = sum_each_cell<Kokkos::Serial>("ordered_rows", b, OrderedSum{});
+  EXPECT_TRUE(same_bytes(rows, by_rows)) << rows << " against " << by_rows;
+}
+#endif
+
+TEST(Loops, TheFlatWalkSumsAsOneFlatIndexPerCell) {
+  // 7 x 3 x 5 cells: on two threads the rows' halves and the cells' halves split elsewhere
+  const Box b{0, 0, 0, 7, 3, 5};
+  double flat = 0, reference = 0;
+  reduce_each_flat_cell("ordered_flat", b, OrderedSum{}, flat);
+  Kokkos::parallel_reduce("reference_flat", Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatOrderedSum{b}, reference);
+  EXPECT_TRUE(same_bytes(flat, reference)) << flat << " against " << reference;
+}
+
+// Several values at once: a count, a minimum and a maximum.
+struct CountMinMax {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& n, double& lo, double& hi) const {
+    const double v = 100 * k + 10 * j + i;
+    n += 1;
+    lo = dmin(lo, v);
+    hi = dmax(hi, v);
+  }
+};
+
+// A kernel with a row of its own: on host backends row() takes the whole row (counted apart).
+struct RowOrCell {
+  KOKKOS_INLINE_FUNCTION void row(int, int, int i0, int i1, double& cells, double& rows) const {
+    cells += i1 - i0;
+    rows += 1;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int, int, int, double& cells, double&) const { cells += 1; }
+};
+
+// An array reduction: the cells counted by i mod 3.
+struct CountByColumn {
+  using value_type = double[];
+  unsigned value_count = 3;
+  KOKKOS_INLINE_FUNCTION void operator()(int, int, int i, double* v) const { v[i % 3] += 1; }
+  KOKKOS_INLINE_FUNCTION void init(double* v) const { v[0] = v[1] = v[2] = 0; }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join(Dst dst, Src src) const {
+    for (int c = 0; c < 3; ++c) dst[c] += src[c];
+  }
+};
+
+TEST(Loops, ReductionsTakeSumsMinimaMaximaRowsAndArrays) {
+  const Box b{1, 2, 3, 5, 4, 3};  // i from 1 to 5, j from 2 to 5, k from 3 to 5
+  double n = 0, lo = 0, hi = 0;
+  reduce_each_cell("count_min_max", b, CountMinMax{}, n, Kokkos::Min<double>(lo), Kokkos::Max<double>(hi));
+  EXPECT_EQ(n, 60);
+  EXPECT_EQ(lo, 321);
+  EXPECT_EQ(hi, 555);
+
+  double cells = 0, rows = 0;
+  reduce_each_row("row_or_cell", b, RowOrCell{}, cells, rows);
+  EXPECT_EQ(cells, 60);
+  EXPECT_EQ(rows, kHostLoops ? 12 : 0);
+
+  std::vector<double> by_column(3);
+  const Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> result(by_column.data(), 3);
+  reduce_each_cell("count_by_column", b, CountByColumn{}, result);
+  EXPECT_EQ(by_column, (std::vector<double>{12, 24, 24}));  // i = 3; 1, 4; 2, 5
 }
 }  // namespace

@@ -123,7 +123,8 @@ Rkl2StageReport reference_stage(const Fields& g, int s, int j, double tau, doubl
                                       T_floor,
                                       gr.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_cell("reference_rkl2_stage", gr.interior(), k, r.inadmissible, r.T_floor_cells, r.energy_added);
+  reduce_each_row("reference_rkl2_stage", gr.interior(), row_sums<3>(k), r.inadmissible, r.T_floor_cells,
+                  r.energy_added);
   return r;
 }
 
@@ -149,17 +150,16 @@ double reference_update(const Fields& g, const StageParams& p) {
   return sum_each_cell("reference_update_stage", k.box, k);
 }
 
-StepLimits reference_limits(const Fields& g, const Granular& gran, bool transport, bool loss, bool split) {
+StepLimits reference_limits(const Fields& g, bool transport, bool loss, bool split) {
   const Grid& gr = g.grid;
   const double ix = gr.active(0) ? 1.0 / gr.dx : 0.0, iy = gr.active(1) ? 1.0 / gr.dy : 0.0,
                iz = gr.active(2) ? 1.0 / gr.dz : 0.0;
-  const reference::Limits k{g.W, gr.interior(), ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split, gran};
+  const reference::Limits k{g.W, ix, iy, iz, ix * ix + iy * iy + iz * iz, transport, loss, split};
   StepLimits s;
   double rx = 0, ry = 0, rz = 0;
-  Kokkos::parallel_reduce("reference_step_limits", Policy(0, k.box.size()), k, Kokkos::Min<double>(s.acoustic),
-                          Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal),
-                          Kokkos::Min<double>(s.cooling), Kokkos::Max<double>(rx), Kokkos::Max<double>(ry),
-                          Kokkos::Max<double>(rz));
+  reduce_each_flat_cell("reference_step_limits", gr.interior(), k, Kokkos::Min<double>(s.acoustic),
+                        Kokkos::Min<double>(s.viscous), Kokkos::Min<double>(s.thermal), Kokkos::Min<double>(s.cooling),
+                        Kokkos::Max<double>(rx), Kokkos::Max<double>(ry), Kokkos::Max<double>(rz));
   s.rate[0] = rx;
   s.rate[1] = ry;
   s.rate[2] = rz;
@@ -170,7 +170,8 @@ StepLimits reference_limits(const Fields& g, const Granular& gran, bool transpor
 Rkl2StageReport reference_cooling(const Fields& g, double tau, double T_floor) {
   const reference::Cooling k{g.U, g.W, tau, T_floor, g.grid.cell_volume()};
   Rkl2StageReport r;
-  sum3_each_cell("reference_cooling", g.grid.interior(), k, r.T_floor_cells, r.energy_added, r.inadmissible);
+  reduce_each_row("reference_cooling", g.grid.interior(), row_sums<3>(k), r.T_floor_cells, r.energy_added,
+                  r.inadmissible);
   return r;
 }
 
@@ -250,7 +251,6 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
   copy(f.U0, f.U);
   sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  const Granular gran(cfg.granular);
   FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, cfg.walls,
                true,         sim.plate().g_eff(sim.time())};
   for (int d = 0; d < 3; ++d)
@@ -277,8 +277,8 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
       }
   for (const bool transport : {false, true})
     for (const bool split : {false, true}) {
-      const StepLimits a = step_limits(f, gran, transport, true, split);
-      const StepLimits b = reference_limits(f, gran, transport, true, split);
+      const StepLimits a = step_limits(f, transport, true, split);
+      const StepLimits b = reference_limits(f, transport, true, split);
       const double x[] = {a.acoustic, a.viscous, a.thermal, a.cooling, a.rate[0], a.rate[1], a.rate[2], a.positivity};
       const double y[] = {b.acoustic, b.viscous, b.thermal, b.cooling, b.rate[0], b.rate[1], b.rate[2], b.positivity};
       for (int q = 0; q < 8; ++q)

@@ -7,6 +7,7 @@
 #include "granhydro/diagnostics/mass_percentile.hpp"
 #include "granhydro/diagnostics/step_diagnostics.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/mesh/loops.hpp"
 #include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
@@ -50,7 +51,7 @@ struct MachAboveMass {
   Array4 W;
   double ma;
   int k_plate;
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, double& above, double& wall, double& cells) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& above, double& wall, double& cells) const {
     if (!(mach_number(W, k, j, i) >= ma)) return;
     const double n = W(PN, k, j, i);
     above += n;
@@ -85,7 +86,8 @@ void layer_diagnostics(const Fields& f, const Granular& g, double fraction, Step
   // One pass more: how much of the selected mass (Ma >= the statistic) is in the plate's row.
   double at[3] = {0, 0, 0};
   if (plate && gr.active(2) && r.mass > 0)
-    sum3_each_cell("mach_wall_share", gr.interior(), MachAboveMass{f.W, d.ma_1pct, gr.gz}, at[0], at[1], at[2]);
+    reduce_each_row<Space>("mach_wall_share", gr.interior(), row_sums<3>(MachAboveMass{f.W, d.ma_1pct, gr.gz}), at[0],
+                           at[1], at[2]);
   comm.sum(at, 3);
   d.ma_1pct_wall_share = at[0] > 0 ? at[1] / at[0] : 0.0;
 }

@@ -63,52 +63,32 @@ namespace percentile_detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The cells of a box walked as the backend likes (mesh/loops.hpp): rows of i on host backends,
-// one flat index per cell on devices. Pass::add(k, j, i, mass, q, v) accumulates into the array v.
+// A pass over the cells of a box as an array reduction (mesh/loops.hpp, reduce_each_cell: rows of i
+// on host backends, one cell per index on devices): Pass::add(k, j, i, mass, q, v) accumulates into
+// the array v, Pass::init and Pass::join make it a reduction.
 template <class Pass>
-struct CellWalk {
+struct CellPass {
   using value_type = double[];
-  using size_type = unsigned;
-  size_type value_count;
+  unsigned value_count;
   Pass pass;
-  Box box;
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i, value_type v) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double* v) const {
     double q[Pass::NQ];
     pass.eval.values(k, j, i, q);
     pass.add(k, j, i, pass.eval.mass(k, j, i), q, v);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, value_type v) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    const int i0 = box.i0, i1 = box.i0 + box.ni;
-    for (int i = i0; i < i1; ++i) cell(k, j, i, v);
+  KOKKOS_INLINE_FUNCTION void init(double* v) const { pass.init(v); }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join(Dst dst, Src src) const {
+    pass.join(dst, src);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, value_type v) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    cell(k, j, i, v);
-  }
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const { pass.init(v); }
-  // Kokkos 3 joins volatile arrays, 4 and later plain ones
-#if KOKKOS_VERSION < 40000
-  using join_dst = volatile double*;
-  using join_src = const volatile double*;
-#else
-  using join_dst = double*;
-  using join_src = const double*;
-#endif
-  KOKKOS_INLINE_FUNCTION void join(join_dst dst, join_src src) const { pass.join(dst, src); }
 };
 
 template <class Space, class Pass>
 void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned count, std::vector<double>& out) {
-  const CellWalk<Pass> walk{count, pass, box};
   out.assign(count, 0.0);
   // an array reduction into host memory takes a View (Kokkos 5 refuses a raw pointer)
   const Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged> result(out.data(), count);
-  if constexpr (is_host_execution_space<Space>())
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), walk, result);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Space, long>(0, box.size()), walk, result);
+  reduce_each_cell<Space>(name, box, CellPass<Pass>{count, pass}, result);
 }
 
 // The first pass: [mass, cells, lo[NQ], hi[NQ], sums[NS]].
@@ -205,7 +185,6 @@ struct GatherPass {
   Array value, mass;
   Counter count;
   int capacity;
-  Box box;
   KOKKOS_INLINE_FUNCTION void add(double m, const double* q) const {
     if (!(m > 0)) return;
     for (int n = 0; n < NQ; ++n) {
@@ -217,19 +196,10 @@ struct GatherPass {
       }
     }
   }
-  KOKKOS_INLINE_FUNCTION void cell(int k, int j, int i) const {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i) const {
     double q[NQ];
     eval.values(k, j, i, q);
     add(eval.mass(k, j, i), q);
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) cell(k, j, i);
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    cell(k, j, i);
   }
 };
 
@@ -390,17 +360,13 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
            typename Pass::Array("percentile_values", NQ, long(capacity)),
            typename Pass::Array("percentile_masses", NQ, long(capacity)),
            typename Pass::Counter("percentile_count", NQ),
-           int(capacity),
-           box};
+           int(capacity)};
     for (int n = 0; n < NQ; ++n) {
       g.active[n] = br[n].stage == Bracket::gather;
       g.lo[n] = br[n].lo;
       g.hi[n] = br[n].hi;
     }
-    if constexpr (is_host_execution_space<Space>())
-      Kokkos::parallel_for("percentile_gather", Kokkos::RangePolicy<Space, int>(0, box.nj * box.nk), g);
-    else
-      Kokkos::parallel_for("percentile_gather", Kokkos::RangePolicy<Space, long>(0, box.size()), g);
+    for_each_cell<Space>("percentile_gather", box, g);
     ++out.passes;
     const auto values = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.value);
     const auto masses = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.mass);

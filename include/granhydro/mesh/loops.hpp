@@ -1,12 +1,33 @@
 #pragma once
-// The one place that decides how a kernel walks a box of cells or faces. Kernels are functors with
-// operator()(k, j, i); this launcher maps them onto the backend:
+// The one place that decides how a kernel walks a box of cells or faces, for loops and reductions
+// alike. Kernels are functors with operator()(k, j, i) (a loop) or operator()(k, j, i, v...) (a
+// reduction: the cell adds to, or folds into, each value v); these launchers map them onto the
+// backend:
 //  - host backends (OpenMP, Serial): one iteration per (k, j) row with the i loop inside, so i
 //    runs contiguously and vectorises, and no index is decoded per cell (a 64-bit division per
 //    cell cost more than the viscous kernel itself);
 //  - device backends (CUDA, HIP): one flat index per cell (AthenaK/Idefix style), decoded to
 //    (k, j, i), which keeps neighbouring threads on neighbouring i (coalesced).
+// The launches that walk ghost layers or message buffers rather than a box (the wall and periodic
+// ghosts, the halo's packs) index themselves; each says why where it is launched.
+//
+// Launchers (Space: the execution space, the solver's unless a test runs another):
+//   for_each_cell(name, box, f)                 f(k, j, i) per cell
+//   for_each_row(name, box, f)                  f.row(k, j, i0, i1) per row on host backends
+//   reduce_each_cell(name, box, f, values...)   f(k, j, i, v...) per cell, into the values directly
+//   reduce_each_row(name, box, f, values...)    f.row(k, j, i0, i1, v...) per row on host backends
+//   reduce_each_flat_cell(name, box, f, ...)    one flat index per cell on every backend
+//   sum_each_cell(name, box, f), sum_each_row   one sum, returned
+// values: doubles (summed), Kokkos reducers (Kokkos::Min<double>(x), ...), or, for a kernel that
+// declares an array value_type (value_count, init, join, as Kokkos's array reductions), one View.
+//
+// The order of a reduction is part of its result (a sum's last bits, a NaN's fate in a minimum),
+// and the bitwise tests pin it: reduce_each_cell folds each cell into the thread's values in cell
+// order; reduce_each_row hands the kernel its row (which may sum it in registers first, as
+// row_sums() does: sum_each_cell); reduce_each_flat_cell splits the threads' shares by cells, not
+// by rows, which is the order history.csv's global sums have always had.
 #include <type_traits>
+#include <utility>
 
 #include "granhydro/compat.hpp"
 #include "granhydro/mesh/grid.hpp"
@@ -40,171 +61,186 @@ constexpr bool kHostLoops = is_host_execution_space<ExecSpace>();
 // unified memory this is true while kHostLoops is false.
 constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible;
 
-template <class F>
-struct RowLoop {
-  F f;
-  Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
-    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
+namespace loops_detail {
+
+// What one index of a launch stands for: a (k, j) row whose cells the launcher walks, a row handed
+// whole to the kernel's row(), or one cell.
+enum class Step { cells_of_row, row, cell };
+
+template <Step S>
+constexpr Step on(bool host) {
+  return host ? S : Step::cell;
+}
+
+template <Step S>
+long extent(const Box& b) {
+  return S == Step::cell ? b.size() : long(b.nj) * b.nk;
+}
+
+template <Step S, class F, class... V>
+KOKKOS_FORCEINLINE_FUNCTION void visit(const F& f, const Box& b, const long idx, V&&... v) {
+  if constexpr (S == Step::cell) {
+    int k, j, i;
+    b.index(idx, k, j, i);
+    f(k, j, i, v...);
+  } else {
+    const int r = int(idx), j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
     // Bounds in locals: the compiler cannot prove the kernel's stores leave b alone, and a bound
     // it must reload keeps it from counting (and vectorising) the loop.
     const int i0 = b.i0, i1 = b.i0 + b.ni;
-    for (int i = i0; i < i1; ++i) f(k, j, i);
+    if constexpr (S == Step::row)
+      f.row(k, j, i0, i1, v...);
+    else
+      for (int i = i0; i < i1; ++i) f(k, j, i, v...);
   }
-};
+}
 
-template <class F>
-struct FlatLoop {
+template <Step S, class F>
+struct Loop {
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    int k, j, i;
-    b.index(idx, k, j, i);
-    f(k, j, i);
-  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const { visit<S>(f, b, idx); }
 };
 
-template <class F>
-struct RowLoopSum {
+// V...: the type of each reduced value (one operator(), so that Kokkos can read them off it).
+template <Step S, class F, class... V>
+struct Reduce {
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& sum) const {
-    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
-    // A local accumulator: the reference could alias the kernel's stores, which keeps the compiler
-    // from holding the sum in a register (or vectorising the row).
-    double s = 0;
-    const int i0 = b.i0, i1 = b.i0 + b.ni;
-    for (int i = i0; i < i1; ++i) f(k, j, i, s);
-    sum += s;
-  }
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, V&... v) const { visit<S>(f, b, idx, v...); }
 };
 
-template <class F>
-struct FlatLoopSum {
+// A kernel that reduces into an array of value_count doubles, with its own init and join.
+template <Step S, class F>
+struct ReduceArray {
+  using value_type = typename F::value_type;
+  using size_type = unsigned;
+  size_type value_count;
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, double& sum) const {
-    int k, j, i;
-    b.index(idx, k, j, i);
-    f(k, j, i, sum);
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, value_type v) const { visit<S>(f, b, idx, v); }
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { f.init(v); }
+  // Kokkos 3 joins volatile arrays, 4 and later plain ones
+#if KOKKOS_VERSION < 40000
+  using join_dst = volatile double*;
+  using join_src = const volatile double*;
+#else
+  using join_dst = double*;
+  using join_src = const double*;
+#endif
+  KOKKOS_INLINE_FUNCTION void join(join_dst dst, join_src src) const { f.join(dst, src); }
+};
+
+template <class F, class = void>
+struct reduces_array : std::false_type {};
+template <class F>
+struct reduces_array<F, std::void_t<typename F::value_type>> : std::true_type {};
+
+// The value a reducer argument reduces: a double, or a Kokkos reducer's value_type (a reducer
+// names itself as `reducer`, in every Kokkos version).
+template <class R, class = void>
+struct reduced {
+  using type = R;
+};
+template <class R>
+struct reduced<R, std::void_t<typename R::reducer>> {
+  using type = typename R::value_type;
+};
+template <class R>
+using reduced_t = typename reduced<std::remove_cv_t<std::remove_reference_t<R>>>::type;
+
+template <class Space, Step S, class F, class... R>
+void reduce(const char* name, const Box& b, const F& f, R&&... values) {
+  const Kokkos::RangePolicy<Space> policy(0, extent<S>(b));
+  if constexpr (reduces_array<F>::value) {
+    static_assert(sizeof...(R) == 1, "an array reduction has one result, a View");
+    Kokkos::parallel_reduce(name, policy, ReduceArray<S, F>{unsigned(f.value_count), f, b}, std::forward<R>(values)...);
+  } else {
+    Kokkos::parallel_reduce(name, policy, Reduce<S, F, reduced_t<R>...>{f, b}, std::forward<R>(values)...);
+  }
+}
+
+// A cell kernel's row summed in registers, then added to the values (a local accumulator: a
+// reference could alias the kernel's stores, which keeps the compiler from holding the sums in
+// registers or vectorising the row). Device backends call the cell kernel directly.
+template <class F, std::size_t... n>
+struct RowSums {
+  F f;
+  template <class... V>
+  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1, V&... v) const {
+    double s[sizeof...(n)] = {};
+    for (int i = i0; i < i1; ++i) f(k, j, i, s[n]...);
+    ((v += s[n]), ...);
+  }
+  template <class... V>
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, V&... v) const {
+    f(k, j, i, v...);
   }
 };
 
-template <class F>
+template <class F, std::size_t... n>
+RowSums<F, n...> row_sums(const F& f, std::index_sequence<n...>) {
+  return {f};
+}
+
+}  // namespace loops_detail
+
+template <class Space = ExecSpace, class F>
 void for_each_cell(const char* name, const Box& b, const F& f) {
-  if constexpr (kHostLoops)
-    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowLoop<F>{f, b});
-  else
-    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoop<F>{f, b});
+  using namespace loops_detail;
+  constexpr Step S = on<Step::cells_of_row>(is_host_execution_space<Space>());
+  Kokkos::parallel_for(name, Kokkos::RangePolicy<Space>(0, extent<S>(b)), Loop<S, F>{f, b});
 }
 
 // Kernels that also provide row(k, j, i0, i1) (a whole row of i on host backends, to set up row
 // pointers once and let the compiler vectorise the i loop); device backends call operator()(k, j, i).
-template <class F>
-struct RowsLoop {
-  F f;
-  Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r) const {
-    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
-    f.row(k, j, b.i0, b.i0 + b.ni);
-  }
-};
-
-template <class F>
+template <class Space = ExecSpace, class F>
 void for_each_row(const char* name, const Box& b, const F& f) {
-  if constexpr (kHostLoops)
-    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowsLoop<F>{f, b});
-  else
-    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoop<F>{f, b});
+  using namespace loops_detail;
+  constexpr Step S = on<Step::row>(is_host_execution_space<Space>());
+  Kokkos::parallel_for(name, Kokkos::RangePolicy<Space>(0, extent<S>(b)), Loop<S, F>{f, b});
 }
 
-// The same walk for kernels with operator()(k, j, i, double& sum) that also count or sum something.
-template <class F>
+template <class Space = ExecSpace, class F, class... R>
+void reduce_each_cell(const char* name, const Box& b, const F& f, R&&... values) {
+  using namespace loops_detail;
+  reduce<Space, on<Step::cells_of_row>(is_host_execution_space<Space>())>(name, b, f, std::forward<R>(values)...);
+}
+
+// For a kernel that also provides row(k, j, i0, i1, v...) on host backends (a whole row from row
+// pointers, vectorised); device backends call operator()(k, j, i, v...).
+template <class Space = ExecSpace, class F, class... R>
+void reduce_each_row(const char* name, const Box& b, const F& f, R&&... values) {
+  using namespace loops_detail;
+  reduce<Space, on<Step::row>(is_host_execution_space<Space>())>(name, b, f, std::forward<R>(values)...);
+}
+
+// One flat index per cell on every backend, host ones included (a division per cell: for the
+// reductions that run once per history row, whose order of summation the history keeps).
+template <class Space = ExecSpace, class F, class... R>
+void reduce_each_flat_cell(const char* name, const Box& b, const F& f, R&&... values) {
+  loops_detail::reduce<Space, loops_detail::Step::cell>(name, b, f, std::forward<R>(values)...);
+}
+
+// A cell kernel f(k, j, i, v...) summed per row in registers on host backends, then over the rows;
+// the sums of sum_each_cell and of any kernel that wants its row sums kept apart from its stores.
+template <std::size_t N, class F>
+auto row_sums(const F& f) {
+  return loops_detail::row_sums(f, std::make_index_sequence<N>());
+}
+
+template <class Space = ExecSpace, class F>
 double sum_each_cell(const char* name, const Box& b, const F& f) {
   double sum = 0;
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowLoopSum<F>{f, b}, sum);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoopSum<F>{f, b}, sum);
+  reduce_each_row<Space>(name, b, row_sums<1>(f), sum);
   return sum;
 }
 
-// The same for a kernel with operator()(k, j, i, double& sum) that also provides
-// row(k, j, i0, i1, double& sum) on host backends (a whole row from row pointers, vectorised).
-template <class F>
-struct RowsLoopSum {
-  F f;
-  Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& sum) const {
-    const int j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
-    f.row(k, j, b.i0, b.i0 + b.ni, sum);
-  }
-};
-
-template <class F>
+template <class Space = ExecSpace, class F>
 double sum_each_row(const char* name, const Box& b, const F& f) {
   double sum = 0;
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.nj * b.nk), RowsLoopSum<F>{f, b}, sum);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace>(0, b.size()), FlatLoopSum<F>{f, b}, sum);
+  reduce_each_row<Space>(name, b, f, sum);
   return sum;
-}
-
-// The same walk for a kernel with cell(k, j, i, a, b, c) that sums three things (the RKL2 stage:
-// cells left unwritten, floor hits, floor energy).
-template <class Kernel>
-struct Sum3Walk {
-  Kernel kernel;
-  Box box;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& a, double& b, double& c) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    double sa = 0, sb = 0, sc = 0;
-    for (int i = box.i0; i < box.i0 + box.ni; ++i) kernel.cell(k, j, i, sa, sb, sc);
-    a += sa;
-    b += sb;
-    c += sc;
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& a, double& b, double& c) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    kernel.cell(k, j, i, a, b, c);
-  }
-};
-
-template <class Kernel>
-void sum3_each_cell(const char* name, const Box& box, const Kernel& kernel, double& a, double& b, double& c) {
-  const Sum3Walk<Kernel> walk{kernel, box};
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), walk, a, b, c);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
-}
-
-// The same for a kernel that also provides row(k, j, i0, i1, a, b, c) on host backends (a whole
-// row from row pointers, vectorised); device backends call cell(k, j, i, a, b, c).
-template <class Kernel>
-struct Sum3Rows {
-  Kernel kernel;
-  Box box;
-  KOKKOS_INLINE_FUNCTION void operator()(const int r, double& a, double& b, double& c) const {
-    const int j = box.j0 + r % box.nj, k = box.k0 + r / box.nj;
-    kernel.row(k, j, box.i0, box.i0 + box.ni, a, b, c);
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const long id, double& a, double& b, double& c) const {
-    int k, j, i;
-    box.index(id, k, j, i);
-    kernel.cell(k, j, i, a, b, c);
-  }
-};
-
-template <class Kernel>
-void sum3_each_row(const char* name, const Box& box, const Kernel& kernel, double& a, double& b, double& c) {
-  const Sum3Rows<Kernel> walk{kernel, box};
-  if constexpr (kHostLoops)
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, int>(0, box.nj * box.nk), walk, a, b, c);
-  else
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, long>(0, box.size()), walk, a, b, c);
 }
 
 }  // namespace granhydro

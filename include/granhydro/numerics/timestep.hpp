@@ -1,8 +1,6 @@
 #pragma once
 // The explicit stability limits of physics-brief §2, reduced over all cells in one parallel_reduce.
-#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
-#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 
@@ -24,6 +22,6 @@ struct StepLimits {
 // forward-Euler limits of the discrete operators with their face coefficients (the bound the
 // super-time-step's stage count is taken from, see numerics/super_time_step.hpp), and cooling is
 // not a limit (it is integrated exactly) and stays at 1e300.
-StepLimits step_limits(const Fields& f, const Granular& g, bool transport, bool loss, bool split = false);
+StepLimits step_limits(const Fields& f, bool transport, bool loss, bool split = false);
 
 }  // namespace granhydro
