@@ -34,7 +34,8 @@ Simulation& state() {
 
 FluxParams flux_params(const Simulation& s) {
   const SimConfig& c = s.config();
-  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, c.walls, true, s.plate().g_eff(s.time())};
+  const WallRules walls = WallRules::of(c.walls, true);
+  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, walls, true, s.plate().g_eff(s.time())};
 }
 
 void report(benchmark::State& st, long cells, double bytes_per_cell) {

@@ -67,8 +67,9 @@ void report(benchmark::State& st, long cells, double bytes_per_cell) {
 
 FluxParams flux_params(const Simulation& s) {
   const SimConfig& c = s.config();
-  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann,
-                    c.walls,    !c.grid.periodic_z, s.plate().g_eff(s.time())};
+  const bool z_walls = !c.grid.periodic_z;
+  const WallRules walls = WallRules::of(c.walls, z_walls);
+  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, walls, z_walls, s.plate().g_eff(s.time())};
 }
 
 void register_grid(GridCase* gc, long steps, bool kernels) {

@@ -84,9 +84,9 @@ struct BoxGhosts {
 }  // namespace box_ghost_kernels
 
 void fill_box_ghosts(const Array4& W, const Grid& gr, bool periodic_z, const WallConfig& walls, double g_eff) {
-  const box_ghost_kernels::BoxGhosts k{
+  const box_ghost_kernels::BoxGhosts ghosts{
       W, {gr.nx, gr.ny, gr.nz}, {gr.gx, gr.gy, gr.gz}, !periodic_z, WallMirror::of(walls, gr, g_eff)};
-  for_each_row("box_ghosts", Box{0, 0, 0, gr.NX(), gr.NY(), gr.NZ()}, k);
+  for_each_row("box_ghosts", Box{0, 0, 0, gr.NX(), gr.NY(), gr.NZ()}, ghosts);
 }
 
 }  // namespace granhydro

@@ -184,7 +184,8 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
                                 double& plate, double& ceiling) {
   const NumericsConfig& nc = cfg_.numerics;
   const double g_eff = plate_.gravity(t_stage);
-  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
+  const bool z_walls = !cfg_.grid.periodic_z;
+  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
   const bool loss = nc.collisional_loss && !split_;  // split: integrated exactly, apart
   const bool transport = nc.transport && !split_;
   each_face_box([&](int d, const Box& faces) {

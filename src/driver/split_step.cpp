@@ -63,7 +63,8 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     Kokkos::deep_copy(fields_.U0, fields_.U);  // Y_0
   }
   const double g_eff = plate_.gravity(t);
-  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
+  const bool z_walls = !cfg_.grid.periodic_z;
+  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
   fp.add_to_inviscid = false;
   const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);
   Rkl2Combination plate_sum(s), ceiling_sum(s);

@@ -163,7 +163,6 @@ KOKKOS_FORCEINLINE_FUNCTION void riemann_flux(const FaceState& L, const FaceStat
 template <int D, Limiter lim, Riemann rs>
 struct InviscidFlux {
   Array4 W, F;
-  Box faces;
   Granular g;
   double gdz;       // g_eff dz in z, 0 otherwise
   WallFaces walls;  // the plate's and the ceiling's face (boundary/wall_faces.hpp)
@@ -257,14 +256,10 @@ struct InviscidFlux {
 template <int D, Limiter lim, Riemann rs>
 void launch_inviscid(const Fields& f, const FluxParams& p, const Box& faces) {
   const Grid& gr = f.grid;
-  InviscidFlux<D, lim, rs> k{f.W,
-                             f.F[D],
-                             faces,
-                             p.granular,
-                             D == 2 ? p.g_eff * gr.dz : 0.0,
-                             D == 2 ? WallFaces::of(gr, p.z_walls) : WallFaces{}};
+  const InviscidFlux<D, lim, rs> flux{f.W, f.F[D], p.granular, D == 2 ? p.g_eff * gr.dz : 0.0,
+                                      D == 2 ? WallFaces::of(gr, p.z_walls) : WallFaces{}};
   const char* names[3] = {"inviscid_flux_x", "inviscid_flux_y", "inviscid_flux_z"};
-  for_each_row(names[D], k.faces, k);
+  for_each_row(names[D], faces, flux);
 }
 
 // Limiter and solver become template parameters here, once per launch (AthenaK's dispatch).
@@ -286,12 +281,12 @@ template <Limiter lim, Riemann rs>
 void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
   const Grid& gr = f.grid;
   const WallFaces walls = WallFaces::of(gr, true);
-  const InviscidFlux<2, lim, rs> k{f.W, f.F[2], gr.faces(2), p.granular, p.g_eff * gr.dz, walls};
+  const InviscidFlux<2, lim, rs> flux{f.W, f.F[2], p.granular, p.g_eff * gr.dz, walls};
   for (const int kf : {walls.plate, walls.ceiling}) {
     Box b = gr.faces(2);
     b.k0 = kf;
     b.nk = 1;
-    for_each_cell("inviscid_wall_flux", b, k);
+    for_each_cell("inviscid_wall_flux", b, flux);
   }
 }
 

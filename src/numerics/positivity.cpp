@@ -190,25 +190,25 @@ FallbackReport positivity_fallback(const Fields& f, const HaloExchange& halo, co
     halo.exchange(f.flag);
     r.cells += flagged;
     ++r.rounds;
-    FallbackRound k{f.U,
-                    f.U0,
-                    f.W,
-                    f.F[0],
-                    f.F[1],
-                    f.F[2],
-                    f.flag,
-                    p.granular,
-                    p.dt,
-                    p.a,
-                    p.b,
-                    p.g_eff,
-                    round,
-                    gr.active(0) ? 1.0 / gr.dx : 0.0,
-                    gr.active(1) ? 1.0 / gr.dy : 0.0,
-                    gr.active(2) ? 1.0 / gr.dz : 0.0,
-                    walls,
-                    p.collisional_loss};
-    for_each_cell("positivity_fallback", box, k);
+    const FallbackRound fallback{f.U,
+                                 f.U0,
+                                 f.W,
+                                 f.F[0],
+                                 f.F[1],
+                                 f.F[2],
+                                 f.flag,
+                                 p.granular,
+                                 p.dt,
+                                 p.a,
+                                 p.b,
+                                 p.g_eff,
+                                 round,
+                                 gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                 gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                 gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                 walls,
+                                 p.collisional_loss};
+    for_each_cell("positivity_fallback", box, fallback);
     double counts[2] = {sum_each_cell("positivity_unresolved", box, MarkRound{f.U, f.flag, round, true}),
                         sum_each_cell("positivity_mark", box, MarkRound{f.U, f.flag, round, false})};
     comm.sum(counts, 2);

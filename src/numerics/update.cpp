@@ -79,24 +79,24 @@ double update_stage(const Fields& f, const StageParams& p) {
   double flagged = 0;
   with_active_mask(gr, [&](auto mask) {
     const double* none = nullptr;
-    const UpdateStage<decltype(mask)::value> k{f.U.data(),
-                                               f.flag.data(),
-                                               f.U0.data(),
-                                               f.W.data(),
-                                               gr.active(0) ? f.F[0].data() : none,
-                                               gr.active(1) ? f.F[1].data() : none,
-                                               gr.active(2) ? f.F[2].data() : none,
-                                               Strides::of(f.U),
-                                               p.dt,
-                                               p.a,
-                                               p.b,
-                                               p.g_eff,
-                                               gr.active(0) ? 1.0 / gr.dx : 0.0,
-                                               gr.active(1) ? 1.0 / gr.dy : 0.0,
-                                               gr.active(2) ? 1.0 / gr.dz : 0.0,
-                                               p.collisional_loss,
-                                               p.centred_work};
-    flagged = sum_each_row("update_stage", gr.interior(), k);
+    const UpdateStage<decltype(mask)::value> stage{f.U.data(),
+                                                   f.flag.data(),
+                                                   f.U0.data(),
+                                                   f.W.data(),
+                                                   gr.active(0) ? f.F[0].data() : none,
+                                                   gr.active(1) ? f.F[1].data() : none,
+                                                   gr.active(2) ? f.F[2].data() : none,
+                                                   Strides::of(f.U),
+                                                   p.dt,
+                                                   p.a,
+                                                   p.b,
+                                                   p.g_eff,
+                                                   gr.active(0) ? 1.0 / gr.dx : 0.0,
+                                                   gr.active(1) ? 1.0 / gr.dy : 0.0,
+                                                   gr.active(2) ? 1.0 / gr.dz : 0.0,
+                                                   p.collisional_loss,
+                                                   p.centred_work};
+    flagged = sum_each_row("update_stage", gr.interior(), stage);
   });
   return flagged;
 }

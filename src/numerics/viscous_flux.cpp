@@ -133,17 +133,17 @@ template <int D, bool DensityHeat, int Active, bool Add>
 void launch_viscous(const Fields& f, const FluxParams& p, const Box& faces) {
   const Grid& gr = f.grid;
   const bool walls = D == 2 && p.z_walls;
-  const ViscousFlux<D, DensityHeat, Active, Add> k{
+  const ViscousFlux<D, DensityHeat, Active, Add> flux{
       f.W.data(),
       f.F[D].data(),
       Strides::of(f.W),
       {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
-      InelasticWall::of(p.walls, walls),
+      walls ? p.walls.sink : InelasticWall{},
       walls ? WallFaces::of(gr, true) : WallFaces{},
       p.granular,
-      p.walls.viscous_pull};
+      p.walls.pull};
   const char* names[3] = {"viscous_flux_x", "viscous_flux_y", "viscous_flux_z"};
-  for_each_row(names[D], faces, k);
+  for_each_row(names[D], faces, flux);
 }
 
 template <int D, bool DensityHeat>

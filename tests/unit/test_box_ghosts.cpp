@@ -2,7 +2,7 @@
 // it replaces (PeriodicHalo's wraps in x, y and z, then the wall mirror over every column), on a
 // field of distinct values: every ghost identical, byte for byte, and every interior cell
 // untouched. 3D, quasi-2D, a column and a 2D slab in y; walls (no-slip and free-slip, with gravity)
-// and a box periodic in z.
+// and a box periodic in z. And the wall rules both fills and the flux kernels read (WallRules).
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 
@@ -12,6 +12,8 @@
 
 #include "granhydro/boundary/box_ghosts.hpp"
 #include "granhydro/boundary/halo.hpp"
+#include "granhydro/boundary/wall_faces.hpp"
+#include "granhydro/boundary/wall_mirror.hpp"
 #include "granhydro/boundary/walls.hpp"
 
 namespace {
@@ -71,5 +73,24 @@ INSTANTIATE_TEST_SUITE_P(Boxes, BoxGhosts,
                                            Case{"column_walls", 1, 1, 8, false, WallSlip::no_slip},
                                            Case{"slab_xy", 6, 5, 1, false, WallSlip::no_slip}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+TEST(WallRules, AreTheWallsSectionsMeaning) {
+  WallConfig w;
+  EXPECT_EQ(WallRules::of(w, true).tangential_sign, 1.0);  // free-slip (the default): u_t kept
+  EXPECT_FALSE(WallRules::of(w, true).sink.on);            // adiabatic (the default)
+  EXPECT_FALSE(WallRules::of(w, true).pull);
+  w.slip = WallSlip::no_slip;
+  w.thermal = WallThermal::inelastic;
+  w.e_wall = 0.5;
+  w.viscous_pull = true;
+  const WallRules r = WallRules::of(w, true);
+  EXPECT_EQ(r.tangential_sign, -1.0);  // no-slip: u_t reversed, 0 at the face
+  EXPECT_TRUE(r.sink.on);
+  EXPECT_DOUBLE_EQ(r.sink.coeff, 0.75 / std::sqrt(2.0 * kPi));
+  EXPECT_TRUE(r.pull);
+  EXPECT_FALSE(WallRules::of(w, false).sink.on) << "no walls (periodic in z): no sink";
+  // the ghosts take their sign from the same rule
+  EXPECT_EQ(WallMirror::of(w, Grid::make(4, 1, 8, 4.0, 1.0, 8.0), 1.0).tangential_sign, -1.0);
+}
 
 }  // namespace

@@ -85,11 +85,11 @@ void reference_viscous(const Fields& g, const FluxParams& p) {
       g.F[D],
       gr.faces(D),
       {gr.active(0) ? 1.0 / gr.dx : 0.0, gr.active(1) ? 1.0 / gr.dy : 0.0, gr.active(2) ? 1.0 / gr.dz : 0.0},
-      InelasticWall::of(p.walls, walls),
+      walls ? p.walls.sink : InelasticWall{},
       walls ? WallFaces::of(gr, true) : WallFaces{},
       p.granular,
       p.add_to_inviscid,
-      p.walls.viscous_pull};
+      p.walls.pull};
   for_each_cell("reference_viscous_flux", k.faces, k);
 }
 
@@ -198,7 +198,7 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   copy(f.Y_prev, f.U);
   sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, cfg.walls,
+  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
                true,         sim.plate().g_eff(sim.time())};
   const bool dufour = Granular(cfg.granular).has_density_heat_flux();
 
@@ -251,7 +251,7 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
   copy(f.U0, f.U);
   sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, cfg.walls,
+  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
                true,         sim.plate().g_eff(sim.time())};
   for (int d = 0; d < 3; ++d)
     if (gr.active(d)) {

@@ -11,7 +11,10 @@
 //   walls.viscous_pull = true switches this rule off, for the sensitivity study only);
 // - the wall does no work, whatever force it exerts: no stress-work flux;
 // - an inelastic wall (walls.thermal = "inelastic", brief §4) takes the energy flux
-//   (1 - e_w^2) g0 n T sqrt(T / 2 pi) out of the cell next to it.
+//   (1 - e_w^2) g0 n T sqrt(T / 2 pi) out of the cell next to it;
+// - the tangential velocity of the ghosts is the mirrored one's, reversed on a no-slip wall (the
+//   centred stress then sees u_t = 0 at the face) and kept on a free-slip one (no wall shear).
+// WallRules (at the end) holds these rules of one run, from [walls], and is all a kernel carries.
 #include <cmath>
 
 #include "granhydro/compat.hpp"
@@ -61,6 +64,18 @@ struct InelasticWall {
   // The energy flux into the wall (> 0) from the cell next to it, with (n, T).
   KOKKOS_INLINE_FUNCTION double energy_flux(const Granular& g, double n, double T) const {
     return coeff * g.g0(g.volume_fraction(n)) * n * T * kmath::sqrt(T);
+  }
+};
+
+// The wall rules of a run, from [walls]: what the flux kernels and the wall ghosts read of it.
+struct WallRules {
+  InelasticWall sink;            // the inelastic wall's energy sink (off: adiabatic, or no walls)
+  bool pull = false;             // walls.viscous_pull: the wall may pull (sensitivity study only)
+  double tangential_sign = 1.0;  // ghost u_x, u_y over the mirrored cell's: -1 no-slip, +1 free-slip
+
+  // z_walls: the plate and the ceiling are there (false: periodic in z, so no sink)
+  static WallRules of(const WallConfig& w, bool z_walls) {
+    return {InelasticWall::of(w, z_walls), w.viscous_pull, w.slip == WallSlip::no_slip ? -1.0 : 1.0};
   }
 };
 

@@ -2,18 +2,18 @@
 // The wall ghosts' rule (boundary/walls.hpp), for one ghost cell from the cell it mirrors: shared by
 // the wall fill (walls.cpp) and the whole-box fill (box_ghosts.cpp), so that both give the same
 // numbers.
-#include "granhydro/config/run_config.hpp"
+#include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 
 struct WallMirror {
-  double tangential_sign;  // -1 no-slip, +1 free-slip
+  double tangential_sign;  // -1 no-slip, +1 free-slip (WallRules, boundary/wall_faces.hpp)
   double gdz;              // g_eff dz: the ghost pressure continues the hydrostatic profile
 
   static WallMirror of(const WallConfig& walls, const Grid& g, double g_eff) {
-    return {walls.slip == WallSlip::no_slip ? -1.0 : 1.0, g_eff * g.dz};
+    return {WallRules::of(walls, true).tangential_sign, g_eff * g.dz};
   }
 
   // Discretely hydrostatic ghost pressure, (p_g - p_m)/dz = -n g_eff across the wall, so a layer

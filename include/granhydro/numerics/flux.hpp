@@ -3,6 +3,7 @@
 // written into Fields::F[dir]; the Navier-Stokes part (stress tensor with mu, lambda and the heat
 // flux -kappa grad T, second-order centred at faces) is added onto the same arrays, so a single
 // divergence updates the cells and the walls are flux boundaries. W's ghosts must be filled.
+#include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/physics/granular.hpp"
@@ -13,7 +14,7 @@ struct FluxParams {
   Granular granular;
   Limiter limiter = Limiter::mc;
   Riemann riemann = Riemann::hll;
-  WallConfig walls;
+  WallRules walls;      // what the wall faces do (WallRules::of(cfg.walls, z_walls))
   bool z_walls = true;  // plate and ceiling present (false: periodic in z)
   double g_eff = 0.0;   // effective gravity at the stage time (hydrostatic reconstruction in z)
   // true: the viscous flux is added onto the inviscid one (one unsplit stage); false: it is the
