@@ -8,6 +8,19 @@
 
 #include "granhydro/mesh/loops.hpp"
 
+// A named namespace, not the anonymous one: a CUDA build never calls RowOrCell::row(), and nvcc
+// warns about an unreferenced member of a class with internal linkage.
+namespace loops_test_kernels {
+// A kernel with a row of its own: on host backends row() takes the whole row (counted apart).
+struct RowOrCell {
+  KOKKOS_INLINE_FUNCTION void row(int, int, int i0, int i1, double& cells, double& rows) const {
+    cells += i1 - i0;
+    rows += 1;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int, int, int, double& cells, double&) const { cells += 1; }
+};
+}  // namespace loops_test_kernels
+
 namespace {
 using namespace granhydro;
 
@@ -113,15 +126,6 @@ struct CountMinMax {
   }
 };
 
-// A kernel with a row of its own: on host backends row() takes the whole row (counted apart).
-struct RowOrCell {
-  KOKKOS_INLINE_FUNCTION void row(int, int, int i0, int i1, double& cells, double& rows) const {
-    cells += i1 - i0;
-    rows += 1;
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(int, int, int, double& cells, double&) const { cells += 1; }
-};
-
 // An array reduction: the cells counted by i mod 3.
 struct CountByColumn {
   using value_type = double[];
@@ -143,7 +147,7 @@ TEST(Loops, ReductionsTakeSumsMinimaMaximaRowsAndArrays) {
   EXPECT_EQ(hi, 555);
 
   double cells = 0, rows = 0;
-  reduce_each_row("row_or_cell", b, RowOrCell{}, cells, rows);
+  reduce_each_row("row_or_cell", b, loops_test_kernels::RowOrCell{}, cells, rows);
   EXPECT_EQ(cells, 60);
   EXPECT_EQ(rows, kHostLoops ? 12 : 0);
 
