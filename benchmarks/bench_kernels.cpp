@@ -34,7 +34,8 @@ Simulation& state() {
 
 FluxParams flux_params(const Simulation& s) {
   const SimConfig& c = s.config();
-  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, c.walls, true, s.plate().g_eff(s.time())};
+  const WallRules walls = WallRules::of(c.walls, true);
+  return FluxParams{c.granular, c.numerics.limiter, c.numerics.riemann, walls, true, s.plate().g_eff(s.time())};
 }
 
 void report(benchmark::State& st, long cells, double bytes_per_cell) {
@@ -135,7 +136,7 @@ BENCHMARK(BM_UpdateStage)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_StepLimits(benchmark::State& st) {
   Simulation& s = state();
-  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), s.config().granular, true, true));
+  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), true, true));
   report(st, s.grid().cells(), 8.0 * 8);
 }
 BENCHMARK(BM_StepLimits)->UseRealTime()->Unit(benchmark::kMicrosecond);

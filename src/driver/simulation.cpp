@@ -171,7 +171,8 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
                                 double& plate, double& ceiling) {
   const NumericsConfig& nc = cfg_.numerics;
   const double g_eff = plate_.gravity(t_stage);
-  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, cfg_.walls, !cfg_.grid.periodic_z, g_eff};
+  const bool z_walls = !cfg_.grid.periodic_z;
+  FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
   const bool loss = nc.collisional_loss && !split_;  // split: integrated exactly, apart
   const bool transport = nc.transport && !split_;
   each_face_box([&](int d, const Box& faces) {
@@ -236,7 +237,7 @@ double Simulation::choose_dt(double dt_cap, double& dt_free) {
   const NumericsConfig& nc = cfg_.numerics;
   {
     KernelTimes::Scope s(times_, "step_limits");
-    limits_ = limits_over_ranks(step_limits(fields_, cfg_.granular, nc.transport, nc.collisional_loss, split_));
+    limits_ = limits_over_ranks(step_limits(fields_, nc.transport, nc.collisional_loss, split_));
   }
   // The candidates, smallest wins (ties: the first named).
   double dt = nc.cfl * limits_.acoustic;
