@@ -26,6 +26,7 @@ set(GRANHYDRO_KERNEL_SOURCES
   boundary/halo.cpp
   boundary/block_halo.cpp
   boundary/box_ghosts.cpp
+  boundary/ghost_cells.cpp
   boundary/walls.cpp
   diagnostics/totals.cpp
   diagnostics/snapshot_fields.cpp
@@ -37,6 +38,7 @@ set(GRANHYDRO_KERNEL_SOURCES
   problems/shear_wave.cpp
   driver/simulation.cpp
   driver/split_step.cpp
+  driver/state_transfer.cpp
   driver/campaign.cpp
   driver/campaign_logs.cpp
   driver/schedule.cpp

@@ -2,13 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
-#include "granhydro/boundary/block_halo.hpp"
-#include "granhydro/boundary/box_ghosts.hpp"
-#include "granhydro/boundary/walls.hpp"
 #include "granhydro/diagnostics/layer_diagnostics.hpp"
-#include "granhydro/mesh/halo_split.hpp"
-#include "granhydro/mesh/interior_walk.hpp"
 #include "granhydro/numerics/flux.hpp"
 #include "granhydro/numerics/positivity.hpp"
 #include "granhydro/numerics/super_time_step.hpp"
@@ -24,12 +20,6 @@ Grid whole_grid_of(const GridConfig& g) { return Grid::make(g.nx, g.ny, g.nz, g.
 
 Grid block_of(const Grid& whole, const Decomposition& d) {
   return d.size() == 1 ? whole : Grid::block(whole, d.block(whole.nx, whole.ny));
-}
-
-std::unique_ptr<HaloExchange> halo_of(const Grid& block, const Decomposition& d, const Communicator& comm,
-                                      bool periodic_z) {
-  if (d.size() == 1) return std::make_unique<PeriodicHalo>(block, periodic_z);
-  return std::make_unique<BlockHalo>(block, d, comm, periodic_z);
 }
 
 const Decomposition& checked(const Decomposition& d, const Communicator& comm) {
@@ -49,7 +39,7 @@ Simulation::Simulation(const SimConfig& cfg, const Decomposition& d, const Commu
       comm_(comm),
       whole_(whole_grid_of(cfg.grid)),
       fields_(block_of(whole_, d), uses_super_time_stepping(cfg.numerics)),
-      halo_(halo_of(fields_.grid, d, comm, cfg.grid.periodic_z)),
+      ghosts_(fields_.grid, d, comm, cfg.grid.periodic_z, cfg.walls),
       plate_(Plate::from(cfg.drive)),
       split_(uses_super_time_stepping(cfg.numerics)) {
   HostArray h("U_init", int(kNCons), fields_.grid.NZ(), fields_.grid.NY(), fields_.grid.NX());
@@ -64,54 +54,31 @@ void Simulation::fill_ghosts(double t) {
 }
 
 void Simulation::begin_ghosts(double t) {
-  finish_ghosts();  // one exchange in flight at a time
   KernelTimes::Scope s(times_, "boundaries");
-  if (decomposition_.size() == 1) {
-    // One domain: every ghost in one launch, straight from the cells it stands for.
-    fill_box_ghosts(fields_.W, fields_.grid, cfg_.grid.periodic_z, cfg_.walls, plate_.gravity(t));
-    return;
-  }
-  ghosts_in_flight_ = halo_->begin(fields_.W);
-  ghosts_t_ = t;
-  late_[0] = halo_->late(0);
-  late_[1] = halo_->late(1);
-  // The walls mirror each column's own cells: those of the columns that are not late now.
-  if (!cfg_.grid.periodic_z)
-    fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, plate_.gravity(t),
-                     columns_on_time(fields_.grid, late_[0], late_[1]));
+  ghosts_.begin(fields_.W, plate_.gravity(t));
 }
 
 void Simulation::finish_ghosts() {
-  if (!ghosts_in_flight_) return;
+  if (!ghosts_.in_flight()) return;
   KernelTimes::Scope s(times_, "boundaries");
-  halo_->finish(fields_.W);
-  ghosts_in_flight_ = false;
-  if (cfg_.grid.periodic_z) return;
-  Box late_columns[4];  // those that landed: their wall ghosts are the neighbour's, before its walls
-  const int n = columns_late(fields_.grid, late_[0], late_[1], late_columns);
-  for (int q = 0; q < n; ++q)
-    fill_wall_ghosts(fields_.W, fields_.grid, cfg_.walls, plate_.gravity(ghosts_t_), late_columns[q]);
+  ghosts_.finish(fields_.W);
 }
 
 void Simulation::each_face_box(const std::function<void(int, const Box&)>& work) {
   const Grid& g = fields_.grid;
-  if (!ghosts_in_flight_) {
-    for (int d = 0; d < 3; ++d)
-      if (g.active(d)) work(d, g.faces(d));
-    return;
-  }
-  HaloSplit parts[3];
+  FaceBoxes boxes[3];
   for (int d = 0; d < 3; ++d)
-    if (g.active(d)) parts[d] = split_by_halo(g.faces(d), g, late_[0], late_[1]);
+    if (g.active(d)) boxes[d] = ghosts_.face_boxes(d);
   {
-    // Unfenced: on a GPU the inner kernels run while finish_ghosts waits for the messages.
-    KernelTimes::Unfenced overlap(times_);
+    // Unfenced while messages travel: on a GPU the early kernels run while finish_ghosts waits.
+    std::optional<KernelTimes::Unfenced> overlap;
+    if (ghosts_.in_flight()) overlap.emplace(times_);
     for (int d = 0; d < 3; ++d)
-      if (g.active(d) && parts[d].inner.size() > 0) work(d, parts[d].inner);
+      if (g.active(d) && boxes[d].early.size() > 0) work(d, boxes[d].early);
   }
   finish_ghosts();
   for (int d = 0; d < 3; ++d)
-    for (int r = 0; g.active(d) && r < parts[d].rims; ++r) work(d, parts[d].rim[r]);
+    for (int r = 0; r < boxes[d].lates; ++r) work(d, boxes[d].late[r]);
 }
 
 void Simulation::refresh_primitives(double t) { refresh_primitives(t, counters_, 1.0); }
@@ -195,7 +162,7 @@ bool Simulation::rhs_and_update(double t_stage, double dt, double a, double b, d
   if (flagged > 0) {
     KernelTimes::Scope s(times_, "positivity_fallback");
     const FallbackParams pp{cfg_.granular, dt, a, b, g_eff, loss, !cfg_.grid.periodic_z};
-    const FallbackReport rep = positivity_fallback(fields_, *halo_, pp, flagged, comm_);
+    const FallbackReport rep = positivity_fallback(fields_, ghosts_.halo(), pp, flagged, comm_);
     tally.fallback_cells += rep.cells;
     ok = rep.unresolved == 0;
   }
@@ -369,90 +336,6 @@ double Simulation::mass_fraction_max(CellQuantity q) { return mass_fraction_max(
 
 double Simulation::mass_fraction_max(CellQuantity q, double fraction) {
   return mass_fraction_maximum(fields_, q, fraction, comm_);
-}
-
-void Simulation::set_state(const StateFunction& fn) {
-  const Grid& gr = fields_.grid;
-  HostArray h("U_set", int(kNCons), gr.NZ(), gr.NY(), gr.NX());
-  for_each_interior_cell(gr, [&](int K, int J, int I, long) {
-    const PointState s =
-        fn((I - gr.gx + gr.ox + 0.5) * gr.dx, (J - gr.gy + gr.oy + 0.5) * gr.dy, (K - gr.gz + 0.5) * gr.dz);
-    h(IDN, K, J, I) = s.n;
-    h(IMX, K, J, I) = s.n * s.u[0];
-    h(IMY, K, J, I) = s.n * s.u[1];
-    h(IMZ, K, J, I) = s.n * s.u[2];
-    h(IEN, K, J, I) = 0.5 * s.n * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]) + 1.5 * s.n * s.T;
-  });
-  Kokkos::deep_copy(fields_.U, h);
-  refresh_primitives(t_);
-  diag_.state_step = -1;  // a new state at the same step
-}
-
-std::vector<double> Simulation::primitive(int var) {
-  const Grid& gr = fields_.grid;
-  auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.W);
-  std::vector<double> out(gr.cells());
-  for_each_interior_cell(gr, [&](int K, int J, int I, long c) { out[c] = W(var, K, J, I); });
-  return gather_whole(out, 1);
-}
-
-std::vector<double> Simulation::gather_whole(const std::vector<double>& block, int nvar, bool root_only) const {
-  if (comm_.size() == 1) return block;
-  // rank after rank, each its block
-  const std::vector<double> all = root_only ? comm_.gather(block) : comm_.all_gather(block);
-  if (all.empty()) return {};  // root_only, not rank 0
-  const Grid& w = whole_;
-  std::vector<double> out(size_t(nvar) * w.cells());
-  size_t at = 0;
-  for (int r = 0; r < comm_.size(); ++r) {
-    const Block b = decomposition_.block_of(r, w.nx, w.ny);
-    for (int v = 0; v < nvar; ++v)
-      for (int k = 0; k < w.nz; ++k)
-        for (int j = 0; j < b.ny; ++j)
-          for (int i = 0; i < b.nx; ++i)
-            out[((size_t(v) * w.nz + k) * w.ny + (j + b.oy)) * w.nx + (i + b.ox)] = all[at++];
-  }
-  return out;
-}
-
-std::vector<double> Simulation::conserved(bool root_only) const {
-  return gather_whole(conserved_block(), kNCons, root_only);
-}
-
-std::vector<double> Simulation::conserved_block() const {
-  const Grid& gr = fields_.grid;
-  auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.U);
-  std::vector<double> out(kNCons * gr.cells());
-  const long cells = gr.cells();
-  for (int v = 0; v < kNCons; ++v)
-    for_each_interior_cell(gr, [&](int K, int J, int I, long c) { out[v * cells + c] = U(v, K, J, I); });
-  return out;
-}
-
-void Simulation::restore(const std::vector<double>& u, double t, long step, double dt_last, const Counters& c) {
-  const Grid& gr = fields_.grid;
-  const Grid& w = whole_;
-  // The whole state, or this rank's block of it (the same thing unless decomposed).
-  const bool block = u.size() == size_t(kNCons) * gr.cells();
-  if (!block && u.size() != size_t(kNCons) * w.cells())
-    throw SolverError("restore: state has " + std::to_string(u.size()) + " values, the grid needs " +
-                      std::to_string(kNCons * w.cells()) + " (or this rank's block, " +
-                      std::to_string(kNCons * gr.cells()) + ")");
-  HostArray h("U_restore", int(kNCons), gr.NZ(), gr.NY(), gr.NX());
-  const long cells = gr.cells();
-  for (int v = 0; v < kNCons; ++v)
-    for_each_interior_cell(gr, [&](int K, int J, int I, long cell) {
-      const size_t i = size_t(I - gr.gx + gr.ox), j = size_t(J - gr.gy + gr.oy), k = size_t(K - gr.gz);
-      h(v, K, J, I) = block ? u[size_t(v * cells + cell)] : u[((size_t(v) * w.nz + k) * w.ny + j) * w.nx + i];
-    });
-  Kokkos::deep_copy(fields_.U, h);
-  t_ = t;
-  step_ = step;
-  dt_last_ = dt_last;
-  const Counters keep = c;
-  refresh_primitives(t_);  // a restored state is never below its floors, so this adds nothing
-  counters_ = keep;
-  diag_.state_step = -1;
 }
 
 }  // namespace granhydro

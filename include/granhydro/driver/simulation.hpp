@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "granhydro/boundary/halo.hpp"
+#include "granhydro/boundary/ghost_cells.hpp"
 #include "granhydro/boundary/plate.hpp"
 #include "granhydro/config/run_config.hpp"
 #include "granhydro/diagnostics/step_bound.hpp"
@@ -112,15 +112,15 @@ class Simulation {
   // reuse_g0: compute_primitives's (the Granular is the run's own).
   void refresh_primitives(double t, Counters& tally, double weight, bool in_flight = false, bool reuse_g0 = false);
   void refresh_primitives(double t);  // into counters_, weight 1
+  // W's ghosts for time t (boundary/ghost_cells.hpp), timed. begin_ghosts leaves a decomposed
+  // run's messages in flight and finish_ghosts lands them; between the two only work that reads no
+  // late ghost: each_face_box's early faces, the plate and ceiling faces (each reads its own
+  // interior column).
   void fill_ghosts(double t);
-  // fill_ghosts in two halves (boundary/halo.hpp): begin_ghosts leaves a decomposed run's halo
-  // messages in flight, finish_ghosts lands them and refills the wall ghosts of the columns they
-  // brought. Between the two only work that reads no late ghost: each_face_box's inner faces,
-  // the plate and ceiling faces (each reads its own interior column).
   void begin_ghosts(double t);
   void finish_ghosts();
   // work(dir, faces) over every active direction's interior faces, as boxes: with ghosts in flight,
-  // first the faces that read none of them (mesh/halo_split.hpp), then, once landed, the rest.
+  // first the faces that read none of them, then, once landed, the rest.
   void each_face_box(const std::function<void(int, const Box&)>& work);
   // One stage; false when the positivity fallback left a cell inadmissible (the step is retaken).
   bool rhs_and_update(double t_stage, double dt, double a, double b, double flux_weight, Counters& tally, double& plate,
@@ -151,7 +151,7 @@ class Simulation {
   Communicator comm_;
   Grid whole_;
   Fields fields_;
-  std::unique_ptr<HaloExchange> halo_;
+  GhostCells ghosts_;
   Plate plate_;
   double t_ = 0, dt_last_ = 0, dt_taken_ = 0;
   long step_ = 0;
@@ -160,9 +160,6 @@ class Simulation {
   StepDiagnostics diag_;
   bool per_step_diagnostics_ = false;
   bool split_ = false;
-  bool ghosts_in_flight_ = false;
-  double ghosts_t_ = 0;            // the time the ghosts in flight are for (the walls' gravity)
-  bool late_[2] = {false, false};  // the directions whose ghosts are in flight (x, y)
   StepInfo info_;
   KernelTimes times_;
 };

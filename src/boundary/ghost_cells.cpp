@@ -1,0 +1,64 @@
+#include "granhydro/boundary/ghost_cells.hpp"
+
+#include "granhydro/boundary/block_halo.hpp"
+#include "granhydro/boundary/box_ghosts.hpp"
+#include "granhydro/boundary/walls.hpp"
+#include "granhydro/mesh/halo_split.hpp"
+
+namespace granhydro {
+
+namespace {
+std::unique_ptr<HaloExchange> halo_of(const Grid& block, const Decomposition& d, const Communicator& comm,
+                                      bool periodic_z) {
+  if (d.size() == 1) return std::make_unique<PeriodicHalo>(block, periodic_z);
+  return std::make_unique<BlockHalo>(block, d, comm, periodic_z);
+}
+}  // namespace
+
+GhostCells::GhostCells(const Grid& block, const Decomposition& d, const Communicator& comm, bool periodic_z,
+                       const WallConfig& walls)
+    : grid_(block),
+      one_domain_(d.size() == 1),
+      periodic_z_(periodic_z),
+      walls_(walls),
+      halo_(halo_of(block, d, comm, periodic_z)) {}
+
+void GhostCells::begin(const Array4& W, double g_eff) {
+  finish(W);
+  if (one_domain_) {
+    // Every ghost in one launch, straight from the cells it stands for.
+    fill_box_ghosts(W, grid_, periodic_z_, walls_, g_eff);
+    return;
+  }
+  in_flight_ = halo_->begin(W);
+  g_eff_ = g_eff;
+  late_[0] = halo_->late(0);
+  late_[1] = halo_->late(1);
+  // The walls mirror each column's own cells: those of the columns that are not late now.
+  if (!periodic_z_) fill_wall_ghosts(W, grid_, walls_, g_eff, columns_on_time(grid_, late_[0], late_[1]));
+}
+
+void GhostCells::finish(const Array4& W) {
+  if (!in_flight_) return;
+  halo_->finish(W);
+  in_flight_ = false;
+  if (periodic_z_) return;
+  Box late_columns[4];  // those that landed: their wall ghosts are the neighbour's, before its walls
+  const int n = columns_late(grid_, late_[0], late_[1], late_columns);
+  for (int q = 0; q < n; ++q) fill_wall_ghosts(W, grid_, walls_, g_eff_, late_columns[q]);
+}
+
+FaceBoxes GhostCells::face_boxes(int d) const {
+  FaceBoxes b;
+  if (!in_flight_) {
+    b.early = grid_.faces(d);
+    return b;
+  }
+  const HaloSplit s = split_by_halo(grid_.faces(d), grid_, late_[0], late_[1]);
+  b.early = s.inner;
+  b.lates = s.rims;
+  for (int r = 0; r < s.rims; ++r) b.late[r] = s.rim[r];
+  return b;
+}
+
+}  // namespace granhydro
