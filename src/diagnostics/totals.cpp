@@ -61,19 +61,35 @@ struct SumWallFlux {
   }
 };
 
+Box plate_faces(const Grid& gr) {
+  Box plate = gr.interior();
+  plate.nk = 1;
+  return plate;
+}
+
 }  // namespace
 
 WallForces wall_forces(const Fields& f) {
   const Grid& gr = f.grid;
+  if (!gr.active(2)) return WallForces{};
+  double sums[kWallFluxSums] = {0, 0};
+  // reduce_each_flat_cell: the order of summation the history's plate force has always had
+  reduce_each_flat_cell("wall_forces", plate_faces(gr), SumWallFlux{f.F[2], gr.nz}, sums[0], sums[1]);
+  return wall_forces_of(gr, sums);
+}
+
+void wall_flux_sums(const Fields& f, const DeviceSums<>& sums) {
+  const Grid& gr = f.grid;
+  if (gr.active(2))
+    reduce_each_flat_cell_into<kWallFluxSums>("wall_forces", plate_faces(gr), SumWallFlux{f.F[2], gr.nz}, sums);
+}
+
+WallForces wall_forces_of(const Grid& gr, const double* sums) {
   WallForces w;
   if (!gr.active(2)) return w;
-  Box plate = gr.interior();
-  plate.nk = 1;
-  // reduce_each_flat_cell: the order of summation the history's plate force has always had
-  reduce_each_flat_cell("wall_forces", plate, SumWallFlux{f.F[2], gr.nz}, w.plate, w.ceiling);
   const double area = gr.dx * gr.dy;
-  w.plate *= area;
-  w.ceiling *= area;
+  w.plate = sums[0] * area;
+  w.ceiling = sums[1] * area;
   return w;
 }
 

@@ -64,45 +64,64 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
   fp.add_to_inviscid = false;
   const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);
+  // Each stage leaves its sums (the report, then the wall's flux sums) in a row of stage_sums_;
+  // the host reads them once, at the half step's end: one wait and one reduction over the ranks a
+  // half step, not one a stage, and on a GPU the stages queue without a fence (timed unfenced:
+  // their time falls on the read). A stage that left a cell unwritten does not stop the later
+  // ones; the step is retaken all the same, and what they did is discarded with it.
+  constexpr std::size_t kReport = kRkl2StageSums, kRow = kRkl2StageSums + kWallFluxSums;
+  static_assert(kReport == std::size(kStageReportSums) && kWallFluxSums == std::size(kWallForceSums));
+  if (stage_sums_.extent(0) < size_t(s) * kRow) {
+    stage_sums_ = decltype(stage_sums_)("stage_sums", size_t(s) * kRow);
+    stage_sums_host_ = Kokkos::create_mirror_view(stage_sums_);
+  }
+  auto row = [&](int j, std::size_t at, std::size_t n) {
+    return DeviceSums<>(stage_sums_.data() + (j - 1) * kRow + at, n);
+  };
+  {
+    KernelTimes::Unfenced queue(times_);
+    for (int j = 1; j <= s; ++j) {
+      if (walls) {
+        KernelTimes::Scope sc(times_, "viscous_flux");
+        inviscid_wall_flux(fields_, fp);
+      }
+      each_face_box([&](int d, const Box& faces) {
+        KernelTimes::Scope sc(times_, "viscous_flux");
+        viscous_flux(fields_, d, fp, faces);
+      });
+      if (walls) {  // this stage's fluxes (the stage below leaves them as they are)
+        KernelTimes::Scope sc(times_, "diagnostics");
+        wall_flux_sums(fields_, row(j, kReport, kWallFluxSums));
+      }
+      {
+        KernelTimes::Scope sc(times_, "rkl2_stage");
+        rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor, row(j, 0, kReport));
+      }
+      rkl2_rotate(fields_);
+      begin_ghosts(t);  // the next stage's fluxes land them
+    }
+  }
+  {
+    KernelTimes::Scope sc(times_, "rkl2_stage");
+    Kokkos::deep_copy(stage_sums_host_, stage_sums_);  // the half step's one wait
+  }
+  finish_ghosts();
+  double* sums = stage_sums_host_.data();
+  comm_.sum(sums, s * int(kRow));  // every rank retakes the step together
   Rkl2Combination plate_sum(s), ceiling_sum(s);
   for (int j = 1; j <= s; ++j) {
-    if (walls) {
-      KernelTimes::Scope sc(times_, "viscous_flux");
-      inviscid_wall_flux(fields_, fp);
-    }
-    each_face_box([&](int d, const Box& faces) {
-      KernelTimes::Scope sc(times_, "viscous_flux");
-      viscous_flux(fields_, d, fp, faces);
-    });
-    WallForces f;  // this rank's, from this stage's fluxes (the stage below leaves them as they are)
-    if (walls) {
-      KernelTimes::Scope sc(times_, "diagnostics");
-      f = wall_forces(fields_);
-    }
+    const double* at = sums + (j - 1) * kRow;
     Rkl2StageReport r;
-    {
-      KernelTimes::Scope sc(times_, "rkl2_stage");
-      r = rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor);
-    }
-    // One reduction a stage for both: the stage's counts (every rank retakes the step together)
-    // and the wall forces.
-    double sums[std::size(kStageReportSums) + std::size(kWallForceSums)];
-    int n = pack(kStageReportSums, r, sums);
-    if (walls) n += pack(kWallForceSums, f, sums + n);
-    comm_.sum(sums, n);
-    unpack(kStageReportSums, r, sums);
+    unpack(kStageReportSums, r, at);
+    if (r.inadmissible > 0) return false;
     if (walls) {
-      unpack(kWallForceSums, f, sums + std::size(kStageReportSums));
+      const WallForces f = wall_forces_of(fields_.grid, at + kReport);
       plate_sum.add(j, f.plate);
       ceiling_sum.add(j, f.ceiling);
     }
-    if (r.inadmissible > 0) return false;
-    rkl2_rotate(fields_);
     // A floor raised in Y_j reaches Y_s with the weight the remaining stages give Y_j.
     feed(tally, r, kStageFeeds, rkl2_survival(s, j));
-    begin_ghosts(t);  // the next stage's fluxes land them
   }
-  finish_ghosts();
   plate += plate_sum.value();
   ceiling += ceiling_sum.value();
   return true;

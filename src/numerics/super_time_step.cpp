@@ -188,8 +188,9 @@ struct Rkl2Stage {
   }
 };
 
-template <bool First, int Active>
-Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
+// reduce(box, stage): the launch, its sums returned or left in a View.
+template <bool First, int Active, class Reduce>
+void launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor, const Reduce& reduce) {
   const Grid& gr = f.grid;
   const double* none = nullptr;
   const Rkl2Stage<First, Active> stage{f.U.data(),
@@ -211,16 +212,19 @@ Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double 
                                        c.gamma_tilde,
                                        T_floor,
                                        gr.cell_volume()};
-  Rkl2StageReport r;
-  reduce_each_row("rkl2_stage", gr.interior(), stage, r.inadmissible, r.T_floor_cells, r.energy_added);
-  return r;
+  reduce(gr.interior(), stage);
 }
 
-template <bool First>
-Rkl2StageReport launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor) {
-  Rkl2StageReport r;
-  with_active_mask(f.grid, [&](auto mask) { r = launch_stage<First, decltype(mask)::value>(f, c, tau, T_floor); });
-  return r;
+template <class Reduce>
+void launch_stage(const Fields& f, int s, int j, double tau, double T_floor, const Reduce& reduce) {
+  const Rkl2Coefficients c = rkl2_coefficients(s, j);
+  with_active_mask(f.grid, [&](auto mask) {
+    constexpr int active = decltype(mask)::value;
+    if (j == 1)
+      launch_stage<true, active>(f, c, tau, T_floor, reduce);
+    else
+      launch_stage<false, active>(f, c, tau, T_floor, reduce);
+  });
 }
 
 }  // namespace
@@ -283,8 +287,17 @@ struct Cooling {
 }  // namespace cooling_kernels
 
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor) {
-  const Rkl2Coefficients c = rkl2_coefficients(s, j);
-  return j == 1 ? launch_stage<true>(f, c, tau, T_floor) : launch_stage<false>(f, c, tau, T_floor);
+  Rkl2StageReport r;
+  launch_stage(f, s, j, tau, T_floor, [&](const Box& b, const auto& stage) {
+    reduce_each_row("rkl2_stage", b, stage, r.inadmissible, r.T_floor_cells, r.energy_added);
+  });
+  return r;
+}
+
+void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const DeviceSums<>& report) {
+  launch_stage(f, s, j, tau, T_floor, [&](const Box& b, const auto& stage) {
+    reduce_each_row_into<kRkl2StageSums>("rkl2_stage", b, stage, report);
+  });
 }
 
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }

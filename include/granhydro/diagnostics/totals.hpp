@@ -1,6 +1,9 @@
 #pragma once
 // Global sums and the mass-weighted "1% of the layer's mass" maxima of BD11 §IV.
+#include <cstddef>
+
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/mesh/loops.hpp"
 #include "granhydro/parallel/communicator.hpp"
 
 namespace granhydro {
@@ -21,6 +24,12 @@ struct WallForces {
   double plate = 0, ceiling = 0;
 };
 WallForces wall_forces(const Fields& f);
+// The same in two halves, so that the sums can wait on the device (driver/split_step.cpp):
+// wall_flux_sums leaves the plate's and the ceiling's face sums in `sums` (kWallFluxSums doubles
+// in the kernels' memory), wall_forces_of turns them, read back, into the forces.
+inline constexpr std::size_t kWallFluxSums = 2;
+void wall_flux_sums(const Fields& f, const DeviceSums<>& sums);
+WallForces wall_forces_of(const Grid& g, const double* sums);
 
 // Quantities of the 1%-of-mass statistic, evaluated per cell from W.
 enum class CellQuantity { mach, abs_dpdx, abs_dpdz, abs_ux };

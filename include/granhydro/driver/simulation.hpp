@@ -162,6 +162,9 @@ class Simulation {
   bool split_ = false;
   StepInfo info_;
   KernelTimes times_;
+  // A half step's RKL2 stage sums, left on the device until its end (driver/split_step.cpp).
+  Kokkos::View<double*, ExecSpace::memory_space> stage_sums_;
+  Kokkos::View<double*, ExecSpace::memory_space>::HostMirror stage_sums_host_;
 };
 
 }  // namespace granhydro

@@ -18,6 +18,8 @@
 //   reduce_each_row(name, box, f, values...)    f.row(k, j, i0, i1, v...) per row on host backends
 //   reduce_each_flat_cell(name, box, f, ...)    one flat index per cell on every backend
 //   sum_each_cell(name, box, f), sum_each_row   one sum, returned
+//   reduce_each_row_into<N>(name, box, f, sums)  N sums left in a View (DeviceSums): no wait
+//   reduce_each_flat_cell_into<N>(...)           the same, one flat index per cell
 // values: doubles (summed), Kokkos reducers (Kokkos::Min<double>(x), ...), or, for a kernel that
 // declares an array value_type (value_count, init, join, as Kokkos's array reductions), one View.
 //
@@ -183,7 +185,37 @@ RowSums<F, n...> row_sums(const F& f, std::index_sequence<n...>) {
   return {f};
 }
 
+// A kernel of N summed doubles (f(k, j, i, v...) and, on host backends, f.row(..., v...)) as an
+// array reduction into N doubles, so that its result can be a View in the kernel's own memory.
+template <class F, std::size_t... n>
+struct SumsIntoArray {
+  using value_type = double[];
+  static constexpr unsigned value_count = sizeof...(n);
+  F f;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double* v) const {
+    f(k, j, i, v[n]...);
+  }
+  KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1, double* v) const {
+    f.row(k, j, i0, i1, v[n]...);
+  }
+  KOKKOS_INLINE_FUNCTION void init(double* v) const { ((v[n] = 0.0), ...); }
+  template <class D, class S>
+  KOKKOS_INLINE_FUNCTION void join(D dst, S src) const {
+    ((dst[n] += src[n]), ...);
+  }
+};
+
+template <class F, std::size_t... n>
+SumsIntoArray<F, n...> sums_into_array(const F& f, std::index_sequence<n...>) {
+  return {f};
+}
+
 }  // namespace loops_detail
+
+// N doubles in the memory of Space's kernels: where a reduction can leave its sums without the host
+// waiting for them (reduce_each_row_into).
+template <class Space = ExecSpace>
+using DeviceSums = Kokkos::View<double*, typename Space::memory_space, Kokkos::MemoryUnmanaged>;
 
 template <class Space = ExecSpace, class F>
 void for_each_cell(const char* name, const Box& b, const F& f) {
@@ -213,6 +245,23 @@ template <class Space = ExecSpace, class F, class... R>
 void reduce_each_row(const char* name, const Box& b, const F& f, R&&... values) {
   using namespace loops_detail;
   reduce<Space, on<Step::row>(is_host_execution_space<Space>())>(name, b, f, std::forward<R>(values)...);
+}
+
+// reduce_each_row (each_flat_cell) with its N sums written to `sums` (N doubles of Space's memory)
+// instead of returned: on a GPU the launch does not wait, and the host reads the sums of many
+// launches at once (driver/split_step.cpp: one wait a half step). The same sums, in the same order,
+// bit for bit: a thread's share of N scalar sums and of an N-array are folded alike.
+template <std::size_t N, class Space = ExecSpace, class F>
+void reduce_each_row_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
+  using namespace loops_detail;
+  reduce<Space, on<Step::row>(is_host_execution_space<Space>())>(
+      name, b, sums_into_array(f, std::make_index_sequence<N>()), sums);
+}
+
+template <std::size_t N, class Space = ExecSpace, class F>
+void reduce_each_flat_cell_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
+  using namespace loops_detail;
+  reduce<Space, Step::cell>(name, b, sums_into_array(f, std::make_index_sequence<N>()), sums);
 }
 
 // One flat index per cell on every backend, host ones included (a division per cell: for the

@@ -32,7 +32,10 @@
 // only), solved exactly: T(tau) = T / (1 + r sqrt(T) tau / 2)^2. Exact, so it is positive for any
 // tau, needs no time-step limit, and keeps Strang's second order; Haff's law is reproduced to
 // round-off.
+#include <cstddef>
+
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/mesh/loops.hpp"
 
 namespace granhydro {
 
@@ -78,6 +81,11 @@ struct Rkl2StageReport {
   double energy_added = 0;   // the energy that added (in Y_j; weigh it with rkl2_survival)
 };
 Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor);
+// The same with the report left in `report` (kRkl2StageSums doubles in the kernels' memory, in the
+// members' order) for the host to read with the other stages' (driver/split_step.cpp): no wait.
+inline constexpr std::size_t kRkl2StageSums = 3;
+static_assert(sizeof(Rkl2StageReport) == kRkl2StageSums * sizeof(double), "a report member left out");
+void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const DeviceSums<>& report);
 void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
 
 // U -> the exact cooling of every interior cell over tau, from the primitives W of U, and W with
