@@ -116,6 +116,36 @@ TEST(Loops, TheFlatWalkSumsAsOneFlatIndexPerCell) {
   EXPECT_TRUE(same_bytes(flat, reference)) << flat << " against " << reference;
 }
 
+// Two order-sensitive sums (the second of the cells' squares over 1e16), as cells and, for the row
+// walk, as a row summed in registers.
+struct TwoOrderedSums {
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& a, double& b) const {
+    const double v = ordered_value(k, j, i);
+    a += v;
+    b += v * v * 1e-16;
+  }
+};
+
+// reduce_each_row_into and reduce_each_flat_cell_into: the sums left in device memory are the sums
+// the same launch returns, bit for bit (driver/split_step.cpp reads them once a half step).
+TEST(Loops, SumsLeftInDeviceMemoryAreTheReturnedSumsBitForBit) {
+  const Box b{1, 0, 2, 13, 5, 7};
+  Kokkos::View<double*, ExecSpace::memory_space> sums("sums", 5);
+  const auto rows = row_sums<2>(TwoOrderedSums{});
+  double a = 0, c = 0, fa = 0, fc = 0;
+  reduce_each_row("returned_rows", b, rows, a, c);
+  reduce_each_flat_cell("returned_flat", b, TwoOrderedSums{}, fa, fc);
+  Kokkos::deep_copy(sums, -1.0);
+  reduce_each_row_into<2>("left_rows", b, rows, DeviceSums<>(sums.data(), 2));
+  reduce_each_flat_cell_into<2>("left_flat", b, TwoOrderedSums{}, DeviceSums<>(sums.data() + 2, 2));
+  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
+  EXPECT_TRUE(same_bytes(h(0), a)) << h(0) << " against " << a;
+  EXPECT_TRUE(same_bytes(h(1), c)) << h(1) << " against " << c;
+  EXPECT_TRUE(same_bytes(h(2), fa)) << h(2) << " against " << fa;
+  EXPECT_TRUE(same_bytes(h(3), fc)) << h(3) << " against " << fc;
+  EXPECT_EQ(h(4), -1.0) << "a launch wrote past its sums";
+}
+
 // Several values at once: a count, a minimum and a maximum.
 struct CountMinMax {
   KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& n, double& lo, double& hi) const {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/simulation.hpp"
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/flux.hpp"
@@ -216,6 +217,16 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
       expect_same_bytes(f.F[d], g.F[d], std::string("viscous flux along ") + char('x' + d) + (add ? ", added" : ""));
     }
   }
+  // The wall forces from their face sums left in device memory (driver/split_step.cpp) are
+  // wall_forces's, bit for bit.
+  {
+    Kokkos::View<double*, ExecSpace::memory_space> left("wall_sums", kWallFluxSums);
+    wall_flux_sums(f, DeviceSums<>(left.data(), kWallFluxSums));
+    const auto l = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), left);
+    const WallForces w = wall_forces(f), v = wall_forces_of(gr, l.data());
+    EXPECT_NE(w.plate, 0.0) << "the test needs a wall flux";
+    EXPECT_EQ(std::memcmp(&w, &v, sizeof w), 0) << w.plate << " " << v.plate << ", " << w.ceiling << " " << v.ceiling;
+  }
   // The stages read the last fluxes (the parabolic sub-step's: add = false).
   // A cell at rest with no internal energy (the floor), and one with a non-finite momentum.
   const int k0 = gr.gz + gr.nz / 2, j0 = gr.gy, i0 = gr.gx;
@@ -223,8 +234,12 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   set_cell(f.U, IMX, k0 + 1, j0, i0, 0.0 / 0.0);
   const double tau = 0.5 * sim.last_dt(), T_floor = cfg.floors.T_floor;
   const int s = 9;
+  Kokkos::View<double*, ExecSpace::memory_space> left("stage_sums", kRkl2StageSums);
   for (const int j : {1, 2, 6}) {
-    const Fields g = twin(f);
+    const Fields g = twin(f), h = twin(f);
+    // the same stage with its report left in device memory (driver/split_step.cpp)
+    rkl2_stage(h, s, j, tau, T_floor, DeviceSums<>(left.data(), kRkl2StageSums));
+    const auto l = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), left);
     const Rkl2StageReport a = rkl2_stage(f, s, j, tau, T_floor);
     const Rkl2StageReport b =
         j == 1 ? reference_stage<true>(g, s, j, tau, T_floor) : reference_stage<false>(g, s, j, tau, T_floor);
@@ -237,6 +252,10 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
     EXPECT_GE(a.T_floor_cells, 1.0) << at;
     EXPECT_EQ(a.T_floor_cells, b.T_floor_cells) << at;
     EXPECT_EQ(std::memcmp(&a.energy_added, &b.energy_added, sizeof(double)), 0) << at;
+    expect_same_bytes(h.Y_prev, f.Y_prev, at + ", report left on the device: Y_j");
+    expect_same_bytes(h.W, f.W, at + ", report left on the device: primitives");
+    EXPECT_EQ(std::memcmp(l.data(), &a, sizeof a), 0)
+        << at << ": report left on the device " << l(0) << " " << l(1) << " " << l(2);
   }
 }
 
