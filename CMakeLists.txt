@@ -133,7 +133,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/granhydro/vers
 
 add_library(granhydro_warnings INTERFACE)
 target_compile_options(granhydro_warnings INTERFACE
-  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow -Werror=switch>)  # an enum case left out (a problem, a closure) fails the build
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow -Werror=switch>)  # an enum case left out (a closure, a hand-written switch over problems) fails the build
 if(GRANHYDRO_SANITIZE)
   target_compile_options(granhydro_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)

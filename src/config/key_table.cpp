@@ -44,12 +44,11 @@ const Choices& choices_for(LayerMass) {
                          {"settled_depth", int(LayerMass::settled_depth)}};
   return c;
 }
+// A problem is spelled as its row of config/problem_list.hpp names it.
 const Choices& choices_for(ProblemKind) {
-  static const Choices c{{"shaken_layer", int(ProblemKind::shaken_layer)},
-                         {"riemann", int(ProblemKind::riemann)},
-                         {"uniform", int(ProblemKind::uniform)},
-                         {"sound_wave", int(ProblemKind::sound_wave)},
-                         {"shear_wave", int(ProblemKind::shear_wave)}};
+#define GH_PROBLEM_SPELLING(name, set_up, checks) {#name, int(ProblemKind::name)},
+  static const Choices c{GRANHYDRO_PROBLEMS(GH_PROBLEM_SPELLING)};
+#undef GH_PROBLEM_SPELLING
   return c;
 }
 const Choices& choices_for(TransportClosure) {

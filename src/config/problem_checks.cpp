@@ -1,6 +1,7 @@
 // The [problem] keys (and the shaken layer's single-mode seed, init.mode) against the grid. Only the chosen problem's
 // keys are checked: a shaken-layer run keeps the defaults of the others whatever its box (problem.position's default,
-// the middle of the default box, may lie outside a small one).
+// the middle of the default box, may lie outside a small one). Each problem's checks are the function its row of
+// config/problem_list.hpp names; check_problem() dispatches on that list.
 #include "problem_checks.hpp"
 
 #include <charconv>
@@ -25,15 +26,6 @@ std::string number(double x) {
 
 const char* axis_letter(int dir) { return dir == 0 ? "x" : (dir == 1 ? "y" : "z"); }
 
-const char* problem_words(ProblemKind k) {
-  switch (k) {
-    case ProblemKind::riemann: return "the riemann problem";
-    case ProblemKind::sound_wave: return "a sound_wave";
-    case ProblemKind::shear_wave: return "a shear_wave";
-    default: return "the problem";
-  }
-}
-
 struct Along {
   int dir;
   int cells;
@@ -50,52 +42,86 @@ Along along(const SimConfig& c, Axis a) {
                std::string("grid.L") + axis_letter(dir)};
 }
 
-}  // namespace
+// `problem.direction = "x"`, as a message quotes it.
+std::string direction_head(const Along& a) { return std::string("problem.direction = \"") + axis_letter(a.dir) + "\""; }
 
-void check_problem(const SimConfig& c, const KeyLocator& where) {
-  const ProblemConfig& p = c.problem;
-  const bool wave = p.name == ProblemKind::sound_wave || p.name == ProblemKind::shear_wave;
-  const auto fail = [&](const char* key, const std::string& other, const std::string& message) {
+// What a problem's checks see: the config, and where each key got its value.
+struct CheckContext {
+  const SimConfig& c;
+  const KeyLocator& where;
+
+  // Throws a one-line ConfigError placed where `key` was set, else `other`, else problem.name.
+  [[noreturn]] void fail(const char* key, const std::string& other, const std::string& message) const {
     std::string at = where(key);
     if (at.empty()) at = where(other.c_str());
     if (at.empty()) at = where("problem.name");
     throw ConfigError(at.empty() ? message : at + ": " + message);
-  };
-  if (p.name == ProblemKind::shaken_layer) {
-    // The single-mode seed of [init] along x, as a wave's modes.
-    const int most = c.grid.nx / kCellsPerWavelength;
-    if (c.init.mode > most)
-      fail("init.mode", "grid.nx",
-           "init.mode = " + std::to_string(c.init.mode) + " is out of range: a wavelength needs at least " +
-               std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) +
-               " for grid.nx = " + std::to_string(c.grid.nx));
-    return;
   }
-  if (p.name != ProblemKind::riemann && !wave) return;  // uniform: no direction
-  const Along a = along(c, p.direction);
-  const std::string dir_head = std::string("problem.direction = \"") + axis_letter(a.dir) + "\"";
+};
+
+// The problem along problem.direction, which needs more than one cell there; `words` name it in the message.
+Along checked_direction(const CheckContext& ctx, const std::string& words) {
+  const Along a = along(ctx.c, ctx.c.problem.direction);
   if (a.cells < 2)
-    fail("problem.direction", a.n_key,
-         dir_head + " has a single cell (" + a.n_key + " = 1): " + problem_words(p.name) +
-             " needs more than one cell along its direction");
-  if (p.name == ProblemKind::riemann) {
-    if (!(p.position > 0 && p.position < a.length))
-      fail("problem.position", a.L_key,
-           "problem.position = " + number(p.position) + " is out of range: must be a number in (0, " + a.L_key +
-               ") for " + dir_head + "; " + a.L_key + " = " + number(a.length));
-    return;
-  }
-  // A wave is a periodic function of x: along z that needs the box to be periodic there too.
-  if (a.dir == 2 && !c.grid.periodic_z)
-    fail("problem.direction", "grid.periodic_z",
-         dir_head + " has walls (grid.periodic_z = false): " + problem_words(p.name) +
-             " needs a periodic direction; set grid.periodic_z = true");
+    ctx.fail("problem.direction", a.n_key,
+             direction_head(a) + " has a single cell (" + a.n_key + " = 1): " + words +
+                 " needs more than one cell along its direction");
+  return a;
+}
+
+// The third column of config/problem_list.hpp: one function per problem, or no_grid_checks.
+
+// The single-mode seed of [init] along x, as a wave's modes.
+void check_shaken_layer(const CheckContext& ctx) {
+  const SimConfig& c = ctx.c;
+  const int most = c.grid.nx / kCellsPerWavelength;
+  if (c.init.mode > most)
+    ctx.fail("init.mode", "grid.nx",
+             "init.mode = " + std::to_string(c.init.mode) + " is out of range: a wavelength needs at least " +
+                 std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) +
+                 " for grid.nx = " + std::to_string(c.grid.nx));
+}
+
+void check_riemann(const CheckContext& ctx) {
+  const ProblemConfig& p = ctx.c.problem;
+  const Along a = checked_direction(ctx, "the riemann problem");
+  if (!(p.position > 0 && p.position < a.length))
+    ctx.fail("problem.position", a.L_key,
+             "problem.position = " + number(p.position) + " is out of range: must be a number in (0, " + a.L_key +
+                 ") for " + direction_head(a) + "; " + a.L_key + " = " + number(a.length));
+}
+
+// sound_wave and shear_wave: a periodic function of x along problem.direction.
+void check_wave(const CheckContext& ctx) {
+  const ProblemConfig& p = ctx.c.problem;
+  const std::string words = std::string("a ") + (p.name == ProblemKind::sound_wave ? "sound_wave" : "shear_wave");
+  const Along a = checked_direction(ctx, words);
+  // Along z that needs the box to be periodic there too.
+  if (a.dir == 2 && !ctx.c.grid.periodic_z)
+    ctx.fail("problem.direction", "grid.periodic_z",
+             direction_head(a) + " has walls (grid.periodic_z = false): " + words +
+                 " needs a periodic direction; set grid.periodic_z = true");
   const int most = a.cells / kCellsPerWavelength;
   if (p.modes > most)
-    fail("problem.modes", a.n_key,
-         "problem.modes = " + std::to_string(p.modes) + " is out of range: a wavelength needs at least " +
-             std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) + " for " + a.n_key +
-             " = " + std::to_string(a.cells));
+    ctx.fail("problem.modes", a.n_key,
+             "problem.modes = " + std::to_string(p.modes) + " is out of range: a wavelength needs at least " +
+                 std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) + " for " +
+                 a.n_key + " = " + std::to_string(a.cells));
+}
+
+// uniform: no key of its own depends on the grid.
+void no_grid_checks(const CheckContext&) {}
+
+}  // namespace
+
+void check_problem(const SimConfig& c, const KeyLocator& where) {
+  const CheckContext ctx{c, where};
+  switch (c.problem.name) {
+#define GH_PROBLEM_CHECKS(name, set_up, checks) \
+  case ProblemKind::name: checks(ctx); return;
+    GRANHYDRO_PROBLEMS(GH_PROBLEM_CHECKS)
+#undef GH_PROBLEM_CHECKS
+  }
 }
 
 }  // namespace granhydro

@@ -1,6 +1,6 @@
 #pragma once
 // The checks of the [problem] keys against the grid, which no single key's range can say
-// (config/problem_checks.cpp). Internal to config/: the validation of config_file.cpp calls it
+// (config/problem_checks.cpp). Internal to config/: the validation of validate.cpp calls it
 // once every key is known, after all overrides.
 #include <functional>
 #include <string>

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "granhydro/config/problem_list.hpp"
+
 namespace granhydro {
 
 enum class Integrator { euler, rk2 };  // forward Euler (BD11's first order) or SSP-RK2 (Heun)
@@ -23,8 +25,11 @@ enum class InitProfile { hydrostatic, uniform };  // brief §9.3 elastic layer, 
 // of the layer settled at rest at volume fraction drive.nu_settled (int nu dz = nu_settled H).
 enum class LayerMass { grains_per_area, settled_depth };
 // The problem set-up of a run (src/problems/, docs/problems.md): the shaken layer of [init], or one of
-// the verification states of brief §9 (a Riemann problem, a uniform state, a linear wave).
-enum class ProblemKind { shaken_layer, riemann, uniform, sound_wave, shear_wave };
+// the verification states of brief §9 (a Riemann problem, a uniform state, a linear wave). One value per
+// row of config/problem_list.hpp, in its order.
+#define GRANHYDRO_PROBLEM_KIND(name, set_up, checks) name,
+enum class ProblemKind { GRANHYDRO_PROBLEMS(GRANHYDRO_PROBLEM_KIND) };
+#undef GRANHYDRO_PROBLEM_KIND
 enum class Axis { x, y, z };  // a coordinate direction: 0, 1, 2 as the grid counts them
 // The transport closure (physics/closures.hpp): the viscosities, the heat-flux coefficients and
 // the cooling rate. Jenkins-Richman is BD11's; Garzo-Dufty (PRE 59, 5895, 1999) is the inelastic

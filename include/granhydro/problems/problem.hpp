@@ -1,8 +1,9 @@
 #pragma once
 // Problem set-ups, as AthenaK's problem generators: the initial state of a run, chosen by
-// problem.name (docs/problems.md). One file per problem in src/problems/; the driver sees only
-// initial_state(), which dispatches. Each writes the interior cells of the conserved host array;
-// the ghosts are the boundaries' business, filled once the state is on the device.
+// problem.name (docs/problems.md). One file per problem in src/problems/, one row per problem in
+// config/problem_list.hpp; the driver sees only initial_state(), which dispatches. Each writes the
+// interior cells of the conserved host array; the ghosts are the boundaries' business, filled once
+// the state is on the device.
 #include <Kokkos_Core.hpp>
 
 #include "granhydro/config/run_config.hpp"
@@ -16,16 +17,11 @@ using HostView = Kokkos::View<double****, Kokkos::LayoutRight, Kokkos::HostSpace
 // The configured problem's initial state.
 void initial_state(const SimConfig& cfg, const Grid& grid, HostView U);
 
-// The problems (src/problems/<name>.cpp).
-// [init]'s elastic hydrostatic layer (brief §9.3) or uniform gas at rest, with the seeded perturbation.
-void set_shaken_layer(const SimConfig& cfg, const Grid& grid, HostView U);
-// Two uniform states either side of a plane normal to problem.direction at problem.position.
-void set_riemann(const SimConfig& cfg, const Grid& grid, HostView U);
-// problem.state everywhere, n perturbed as the shaken layer's when init.perturbation > 0.
-void set_uniform(const SimConfig& cfg, const Grid& grid, HostView U);
-// A travelling adiabatic sound wave on problem.state: the linear eigenmode of the Goldshtein EOS.
-void set_sound_wave(const SimConfig& cfg, const Grid& grid, HostView U);
-// A transverse velocity wave on problem.state (brief §9.2): n, T and p uniform.
-void set_shear_wave(const SimConfig& cfg, const Grid& grid, HostView U);
+// The problems' set-ups, one per row of config/problem_list.hpp, each defined in src/problems/<name>.cpp (whose
+// opening comment says what state it sets).
+#define GRANHYDRO_SET_UP_DECLARATION(name, set_up, checks) \
+  void set_up(const SimConfig& cfg, const Grid& grid, HostView U);
+GRANHYDRO_PROBLEMS(GRANHYDRO_SET_UP_DECLARATION)
+#undef GRANHYDRO_SET_UP_DECLARATION
 
 }  // namespace granhydro
