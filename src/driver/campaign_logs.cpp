@@ -39,48 +39,19 @@ std::vector<CsvCell> history_row(Simulation& sim, double ma_max) {
   return row;
 }
 
+// kCycleRowFields' columns, then the share of the cycle's steps each limit bound: bound_acoustic, ..., bound_retry.
 std::vector<std::string> cycle_columns() {
-  std::vector<std::string> c{"cycle",
-                             "steps",
-                             "dt_mean",
-                             "ma_max_1pct",
-                             "ma_max_contact",
-                             "ma_max_wall_share",
-                             "ma_max_contact_wall_share",
-                             "dpdz_1pct_mean",
-                             "dpdx_1pct_mean",
-                             "ux_mass_mean",
-                             "ux_layer_mean",
-                             "plate_force_max",
-                             "takeoff_phase",
-                             "landing_phase",
-                             "fallback_cells",
-                             "sts_stages_mean"};
-  // then the share of the cycle's steps each limit bound: bound_acoustic, ..., bound_retry
-  for (int b = 0; b < kStepBounds; ++b) c.push_back(std::string("bound_") + step_bound_name(StepBound(b)));
+  std::vector<std::string> c;
+  for (const CycleRowField& f : kCycleRowFields) c.push_back(f.column);
+  for (int b = 0; b < kStepBounds; ++b) c.push_back(cycle_bound_column(b));
   return c;
 }
 
 std::vector<CsvCell> cycle_row(const CycleRow& r) {
   const double steps = r.steps > 0 ? double(r.steps) : 1.0;
-  using C = CsvCell;
-  std::vector<CsvCell> row{C::count(double(r.cycle)),
-                           C::count(double(r.steps)),
-                           C::digits_of(r.dt_sum / steps, 9),
-                           C::digits_of(r.ma_max, 6),
-                           C::digits_of(r.ma_max_contact, 6),
-                           C::digits_of(r.ma_max_wall_share, 4),
-                           C::digits_of(r.ma_max_contact_wall_share, 4),
-                           C::digits_of(r.time_mean(r.dpdz_dt), 9),
-                           C::digits_of(r.time_mean(r.dpdx_dt), 9),
-                           C::digits_of(r.time_mean(r.ux_mass_dt), 9),
-                           C::digits_of(r.time_mean(r.ux_layer_dt), 9),
-                           C::digits_of(r.plate_force_max, 6),
-                           C::digits_of(r.takeoff_phase, 6),
-                           C::digits_of(r.landing_phase, 6),
-                           C::count(r.fallback_cells),
-                           C::digits_of(r.sts_stages / steps, 4)};
-  for (int b = 0; b < kStepBounds; ++b) row.push_back(C::digits_of(r.bound_steps[b] / steps, 4));
+  std::vector<CsvCell> row;
+  for (const CycleRowField& f : kCycleRowFields) row.push_back(CsvCell::digits_of(f.written(r), f.digits));
+  for (int b = 0; b < kStepBounds; ++b) row.push_back(CsvCell::digits_of(r.bound_steps[b] / steps, 4));
   return row;
 }
 

@@ -1,12 +1,15 @@
-// The driver's tallies as lists of named numbers (driver/tallies.hpp): the checkpoint keys and
-// history.csv columns they drive stay what files already hold, += and the checkpoint round trip
-// reach every counter, and a report's amounts are weighted where its counts are not.
+// The driver's tallies as lists of named numbers (driver/tallies.hpp, and the cycle row's list of
+// diagnostics/cycle_stats.hpp): the checkpoint keys and history.csv columns they drive stay what
+// files already hold (cycles.csv's columns: StepDiagnostics.EveryColumnIsDocumentedAndEveryValueFinite),
+// += and the checkpoint round trip reach every counter, and a report's amounts are weighted where
+// its counts are not.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
 #include <vector>
 
+#include "granhydro/diagnostics/cycle_stats.hpp"
 #include "granhydro/driver/campaign_logs.hpp"
 #include "granhydro/driver/tallies.hpp"
 
@@ -116,4 +119,46 @@ TEST(Tallies, PackAndUnpackInListOrder) {
   EXPECT_EQ(l.rate[2], 9);
   reduce_over_ranks(kStepLimitMinima, l, &Communicator::min, Communicator());  // one rank: as it was
   EXPECT_EQ(l.acoustic, 1e300);
+}
+
+// The cycle in progress through a checkpoint: every key an older checkpoint holds is read, into
+// its own place (each key a different value, so a member reached by two keys shows), and written
+// back under the same key; no other key is read (`at` throws) or written.
+TEST(Tallies, CycleStatsCheckpointKeysAreThoseOfEveryCheckpointWritten) {
+  const std::vector<std::string> keys{"cycle_index",
+                                      "cycle_steps",
+                                      "cycle_dt_sum",
+                                      "cycle_ma_max",
+                                      "cycle_ma_max_contact",
+                                      "cycle_ma_max_wall_share",
+                                      "cycle_ma_max_contact_wall_share",
+                                      "cycle_dpdz_dt",
+                                      "cycle_dpdx_dt",
+                                      "cycle_ux_mass_dt",
+                                      "cycle_ux_layer_dt",
+                                      "cycle_plate_force_max",
+                                      "cycle_takeoff",
+                                      "cycle_landing",
+                                      "cycle_sts_stages",
+                                      "cycle_fallback_start",
+                                      "cycle_bound_acoustic",
+                                      "cycle_bound_positivity",
+                                      "cycle_bound_viscous",
+                                      "cycle_bound_thermal",
+                                      "cycle_bound_cooling",
+                                      "cycle_bound_growth",
+                                      "cycle_bound_dt_max",
+                                      "cycle_bound_output",
+                                      "cycle_bound_retry"};
+  std::map<std::string, double> given{{"cycle_contact", 1.0}, {"cycle_contact_known", 1.0}};
+  double v = 2;
+  for (const std::string& k : keys) given[k] = v++;
+  CycleStats stats(1.0, 0.5);
+  stats.restore([&given](const std::string& k) { return given.at(k); }, 0.0);
+  EXPECT_EQ(stats.current().cycle, 2);
+  EXPECT_EQ(stats.current().sts_stages, 16);
+  std::map<std::string, double> saved;
+  stats.save(saved);
+  given["layer_weight"] = 0.5;
+  EXPECT_EQ(saved, given);
 }

@@ -5,7 +5,9 @@
 // 1%-mass |dp/dz| and |dp/dx| and of the mean |u_x|), the plate force and the take-off and landing
 // phases, the RKL2 stages, and which limit bound the steps.
 #include <cmath>
+#include <cstddef>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -47,6 +49,77 @@ struct CycleRow {
   // The time mean over the cycle of one of the integrals above.
   double time_mean(double integral) const { return dt_sum > 0 ? integral / dt_sum : 0.0; }
 };
+
+// How cycles.csv writes a row's number: as it is, per step (the mean over the cycle's steps), or
+// per unit time (the time mean over the cycle, CycleRow::time_mean).
+enum class CycleMean { none, per_step, per_time };
+
+// One number of a cycle row: its checkpoint key (the `cycle_*` scalar of the cycle in progress;
+// none for fallback_cells, which a checkpoint carries as the run's count at the cycle's start),
+// its cycles.csv column, written as `mean` with `digits` (0: a count), and its member, a long or
+// a double. The steps each limit bound (bound_steps, an array) follow the list, as bound_<limit>.
+struct CycleRowField {
+  const char* key;
+  const char* column;
+  CycleMean mean;
+  int digits;
+  long CycleRow::*whole;
+  double CycleRow::*real;
+
+  double of(const CycleRow& r) const { return whole ? double(r.*whole) : r.*real; }
+  void set(CycleRow& r, double v) const {
+    if (whole)
+      r.*whole = long(v);
+    else
+      r.*real = v;
+  }
+  // The value of its cycles.csv column.
+  double written(const CycleRow& r) const {
+    const double v = of(r);
+    if (mean == CycleMean::per_step) return v / (r.steps > 0 ? double(r.steps) : 1.0);
+    return mean == CycleMean::per_time ? r.time_mean(v) : v;
+  }
+};
+constexpr CycleRowField cycle_field(const char* key, const char* column, long CycleRow::*m) {
+  return {key, column, CycleMean::none, 0, m, nullptr};
+}
+constexpr CycleRowField cycle_field(const char* key, const char* column, double CycleRow::*m, CycleMean mean,
+                                    int digits) {
+  return {key, column, mean, digits, nullptr, m};
+}
+
+// A cycle row's numbers, once, in cycles.csv's order: they drive its columns (driver/campaign_logs.cpp)
+// and the checkpoint of the cycle in progress (CycleStats::save and restore). A key is never renamed:
+// older checkpoints are read by it.
+inline constexpr CycleRowField kCycleRowFields[] = {
+    cycle_field("cycle_index", "cycle", &CycleRow::cycle),
+    cycle_field("cycle_steps", "steps", &CycleRow::steps),
+    cycle_field("cycle_dt_sum", "dt_mean", &CycleRow::dt_sum, CycleMean::per_step, 9),
+    cycle_field("cycle_ma_max", "ma_max_1pct", &CycleRow::ma_max, CycleMean::none, 6),
+    cycle_field("cycle_ma_max_contact", "ma_max_contact", &CycleRow::ma_max_contact, CycleMean::none, 6),
+    cycle_field("cycle_ma_max_wall_share", "ma_max_wall_share", &CycleRow::ma_max_wall_share, CycleMean::none, 4),
+    cycle_field("cycle_ma_max_contact_wall_share", "ma_max_contact_wall_share", &CycleRow::ma_max_contact_wall_share,
+                CycleMean::none, 4),
+    cycle_field("cycle_dpdz_dt", "dpdz_1pct_mean", &CycleRow::dpdz_dt, CycleMean::per_time, 9),
+    cycle_field("cycle_dpdx_dt", "dpdx_1pct_mean", &CycleRow::dpdx_dt, CycleMean::per_time, 9),
+    cycle_field("cycle_ux_mass_dt", "ux_mass_mean", &CycleRow::ux_mass_dt, CycleMean::per_time, 9),
+    cycle_field("cycle_ux_layer_dt", "ux_layer_mean", &CycleRow::ux_layer_dt, CycleMean::per_time, 9),
+    cycle_field("cycle_plate_force_max", "plate_force_max", &CycleRow::plate_force_max, CycleMean::none, 6),
+    cycle_field("cycle_takeoff", "takeoff_phase", &CycleRow::takeoff_phase, CycleMean::none, 6),
+    cycle_field("cycle_landing", "landing_phase", &CycleRow::landing_phase, CycleMean::none, 6),
+    cycle_field(nullptr, "fallback_cells", &CycleRow::fallback_cells, CycleMean::none, 0),
+    cycle_field("cycle_sts_stages", "sts_stages_mean", &CycleRow::sts_stages, CycleMean::per_step, 4),
+};
+
+// The checkpoint key and the cycles.csv column of the steps bound by limit b.
+inline std::string cycle_bound_key(int b) { return std::string("cycle_bound_") + step_bound_name(StepBound(b)); }
+inline std::string cycle_bound_column(int b) { return std::string("bound_") + step_bound_name(StepBound(b)); }
+
+// A member added to CycleRow and not to the list fails the build here.
+constexpr std::size_t kCycleRowWholes = 2;  // cycle, steps: the long members
+static_assert(sizeof(CycleRow) == kCycleRowWholes * sizeof(long) +
+                                      (std::size(kCycleRowFields) - kCycleRowWholes + kStepBounds) * sizeof(double),
+              "a CycleRow member is missing its row in kCycleRowFields");
 
 // In contact while the plate pushes with more than this fraction of the layer's weight m g: the
 // dilute gas under a flying layer presses far less.
@@ -117,44 +190,19 @@ class CycleStats {
   // of a checkpoint), and back. A name missing from an older checkpoint reads as 0.
   void save(std::map<std::string, double>& s) const {
     s["layer_weight"] = weight_;
-    s["cycle_index"] = double(row_.cycle);
-    s["cycle_steps"] = double(row_.steps);
-    s["cycle_dt_sum"] = row_.dt_sum;
-    s["cycle_ma_max"] = row_.ma_max;
-    s["cycle_ma_max_contact"] = row_.ma_max_contact;
-    s["cycle_ma_max_wall_share"] = row_.ma_max_wall_share;
-    s["cycle_ma_max_contact_wall_share"] = row_.ma_max_contact_wall_share;
-    s["cycle_dpdz_dt"] = row_.dpdz_dt;
-    s["cycle_dpdx_dt"] = row_.dpdx_dt;
-    s["cycle_ux_mass_dt"] = row_.ux_mass_dt;
-    s["cycle_ux_layer_dt"] = row_.ux_layer_dt;
-    s["cycle_plate_force_max"] = row_.plate_force_max;
-    s["cycle_takeoff"] = row_.takeoff_phase;
-    s["cycle_landing"] = row_.landing_phase;
+    for (const CycleRowField& f : kCycleRowFields)
+      if (f.key) s[f.key] = f.of(row_);
+    for (int b = 0; b < kStepBounds; ++b) s[cycle_bound_key(b)] = row_.bound_steps[b];
+    // The cycle's own state beside its row.
     s["cycle_fallback_start"] = fallback_start_;
     s["cycle_contact"] = contact_ ? 1.0 : 0.0;
     s["cycle_contact_known"] = contact_known_ ? 1.0 : 0.0;
-    s["cycle_sts_stages"] = row_.sts_stages;
-    for (int b = 0; b < kStepBounds; ++b) s[bound_key(b)] = row_.bound_steps[b];
   }
   void restore(const std::function<double(const std::string&)>& get, double fallback_total) {
     row_ = CycleRow{};
-    row_.cycle = long(get("cycle_index"));
-    row_.steps = long(get("cycle_steps"));
-    row_.dt_sum = get("cycle_dt_sum");
-    row_.ma_max = get("cycle_ma_max");
-    row_.ma_max_contact = get("cycle_ma_max_contact");
-    row_.ma_max_wall_share = get("cycle_ma_max_wall_share");
-    row_.ma_max_contact_wall_share = get("cycle_ma_max_contact_wall_share");
-    row_.dpdz_dt = get("cycle_dpdz_dt");
-    row_.dpdx_dt = get("cycle_dpdx_dt");
-    row_.ux_mass_dt = get("cycle_ux_mass_dt");
-    row_.ux_layer_dt = get("cycle_ux_layer_dt");
-    row_.plate_force_max = get("cycle_plate_force_max");
-    row_.takeoff_phase = get("cycle_takeoff");
-    row_.landing_phase = get("cycle_landing");
-    row_.sts_stages = get("cycle_sts_stages");
-    for (int b = 0; b < kStepBounds; ++b) row_.bound_steps[b] = get(bound_key(b));
+    for (const CycleRowField& f : kCycleRowFields)
+      if (f.key) f.set(row_, get(f.key));
+    for (int b = 0; b < kStepBounds; ++b) row_.bound_steps[b] = get(cycle_bound_key(b));
     fallback_start_ = get("cycle_fallback_start");
     fallback_prev_ = fallback_total;
     contact_ = get("cycle_contact") != 0;
@@ -162,8 +210,6 @@ class CycleStats {
   }
 
  private:
-  // The checkpoint name of a cycle's step count bound by limit b.
-  static std::string bound_key(int b) { return std::string("cycle_bound_") + step_bound_name(StepBound(b)); }
   bool close(double fallback_total) {
     done_ = row_;
     done_.fallback_cells = fallback_total - fallback_start_;
