@@ -1,9 +1,12 @@
 #pragma once
-// The CSV files a run writes (history.csv, cycles.csv, cycles_summary.csv) as rows of text cells,
-// and a column found by its header name: what the regression tests read them with.
+// The CSV files a run writes (history.csv, cycles.csv, cycles_summary.csv, eos-table --csv) as rows
+// of text cells, or of numbers by column name, and a column found by its header name: what the
+// regression tests read them with.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +36,19 @@ inline int column(const std::vector<std::string>& header, const std::string& nam
     if (header[i] == name) return int(i);
   ADD_FAILURE() << "no column " << name;
   return 0;
+}
+
+// The rows after the header as column -> number maps (a row shorter than the header lacks the last
+// columns).
+inline std::vector<std::map<std::string, double>> read_csv_numbers(const std::string& path) {
+  const CsvTable t = read_csv(path);
+  std::vector<std::map<std::string, double>> rows;
+  for (size_t i = 1; i < t.size(); ++i) {
+    std::map<std::string, double> r;
+    for (size_t q = 0; q < t[0].size() && q < t[i].size(); ++q) r[t[0][q]] = std::strtod(t[i][q].c_str(), nullptr);
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 }  // namespace granhydro::test

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/eos_program.hpp"
 #include "granhydro/driver/simulation.hpp"
@@ -24,26 +24,6 @@ std::string temp_dir() {
   char tmpl[] = "/tmp/granhydro_eos_XXXXXX";
   const char* d = mkdtemp(tmpl);
   return d ? d : "";
-}
-
-// The CSV rows as column -> value maps.
-std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream h(line);
-  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream s(line);
-    std::map<std::string, double> r;
-    std::string v;
-    for (const std::string& n : names)
-      if (std::getline(s, v, ',')) r[n] = std::strtod(v.c_str(), nullptr);
-    rows.push_back(r);
-  }
-  return rows;
 }
 
 // The solver's primitives in a uniform periodic 1-cell box at volume fraction nu, temperature T.
@@ -67,7 +47,7 @@ std::map<std::string, double> solver_values(SimConfig c, double nu, double T) {
 }
 
 void expect_table_equals_solver(const EosTableOptions& o, const SimConfig& solver_config, const std::string& what) {
-  const auto rows = read_csv(o.csv);
+  const auto rows = test::read_csv_numbers(o.csv);
   ASSERT_EQ(int(rows.size()), o.rows) << what;
   for (const auto& r : rows) {
     const auto s = solver_values(solver_config, r.at("nu"), o.T);
@@ -112,7 +92,8 @@ TEST(EosTable, GarzoDuftyCoefficientsEqualTheSolvers) {
   const SimConfig c = parse_config_text("", "test", o.overrides);
   ASSERT_EQ(c.granular.closure, TransportClosure::garzo_dufty);
   expect_table_equals_solver(o, c, "garzo_dufty");
-  for (const auto& r : read_csv(o.csv)) EXPECT_GT(r.at("dufour"), 0.0) << "nu = " << r.at("nu");  // e = 0.7
+  for (const auto& r : test::read_csv_numbers(o.csv))
+    EXPECT_GT(r.at("dufour"), 0.0) << "nu = " << r.at("nu");  // e = 0.7
   std::remove(o.csv.c_str());
   std::remove(dir.c_str());
 }
