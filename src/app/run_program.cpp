@@ -25,24 +25,6 @@ namespace fs = std::filesystem;
 namespace granhydro {
 namespace {
 
-// A restart continues the checkpoint's physics, grid and numerics bit for bit: only the keys of
-// [run] (when to stop) and [output] may change. Malformed overrides are left to the parser.
-void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos) continue;
-    std::string name = o.substr(0, eq);
-    name.erase(0, name.find_first_not_of(" \t"));
-    name.erase(name.find_last_not_of(" \t") + 1);
-    const std::string section = name.substr(0, name.find('.'));
-    if (name.find('.') == std::string::npos || section == "run" || section == "output") continue;
-    throw ConfigError("--set " + o + ": " + name + " cannot change on a restart: a restart continues " + checkpoint +
-                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
-                      "change); start a new run from its config.toml to change " +
-                      name);
-  }
-}
-
 // The folder a checkpoint lies in ("." for a bare file name).
 fs::path folder_of(const std::string& file) {
   const fs::path p = fs::path(file).parent_path();
@@ -103,11 +85,9 @@ int load_run(const RunOptions& opt, int ranks_on_node, SimConfig& cfg, std::uniq
         why = e.what();
         return 2;
       }
-      check_restart_overrides(opt.overrides, opt.restart_path);
-      cfg = parse_config_text(restart->config, opt.restart_path + " (its config)", opt.overrides);
-      const GridConfig& g = cfg.grid;
-      if (g.nx != restart->grid.nx || g.ny != restart->grid.ny || g.nz != restart->grid.nz)
-        throw ConfigError("the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
+      // only run.* and output.* may change, on the checkpoint's grid (config/validate.cpp)
+      cfg = parse_restart_config(restart->config, opt.restart_path, opt.overrides, restart->grid.nx, restart->grid.ny,
+                                 restart->grid.nz);
     } else {
       cfg = parse_config_file(opt.config_path, opt.overrides);
     }

@@ -1,12 +1,13 @@
-// A value stored into its key's member (assign.hpp).
+// A value stored into its key's member, and `--set section.key=value` (assign.hpp).
 #include "assign.hpp"
 
 #include <limits>
 #include <type_traits>
 
+#include "syntax_error.hpp"
+#include "toml_reader.hpp"
 #include "validate.hpp"
 #include "value_text.hpp"
-#include "where.hpp"
 
 namespace granhydro::config {
 namespace {
@@ -74,6 +75,67 @@ void assign(const KeyDef& d, SimConfig& c, const Value& v, const std::string& ra
                           fail(where, head + ": " + must_be(d));
                         }},
              d.field(c));
+}
+
+// ---- --set section.key=value ----
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// What the text after '=' says for key d: a string or choice key takes any text that does not
+// start with a quote as written; a bare word elsewhere is kept as one, for the type message.
+Value read_value(const KeyDef& d, std::string_view text, const std::string& shown, const std::string& where) {
+  const Type t = type_of(d);
+  const bool quoted = !text.empty() && (text[0] == '"' || text[0] == '\'');
+  Value v;
+  if ((t == Type::string || t == Type::choice) && !quoted) {
+    v.kind = Value::Kind::string;
+    v.s = std::string(text);
+    return v;
+  }
+  if (text.empty()) fail(where, full_name(d) + ": missing value after '='");
+  if (is_bare_word(text)) {
+    v.s = std::string(text);
+    return v;  // Value::Kind::word
+  }
+  const ParsedValue parsed = parse_toml_value(text);
+  if (!parsed.error.empty()) fail(where, full_name(d) + " = " + shown + ": invalid TOML: " + parsed.error);
+  return parsed.value;
+}
+
+}  // namespace
+
+std::optional<std::string_view> override_name(std::string_view override_text) {
+  const auto eq = override_text.find('=');
+  if (eq == std::string_view::npos) return std::nullopt;
+  return trim(override_text.substr(0, eq));
+}
+
+void apply_override(const std::string& override_text, SimConfig& c, Settings& settings) {
+  // A value may hold a newline ("--set 'output.dir="""a<newline>b"""'"); messages stay one line.
+  const std::string where = "--set " + one_line(override_text, 200);
+  const auto eq = override_text.find('=');
+  const std::optional<std::string_view> written = override_name(override_text);
+  const std::string_view name = written.value_or(std::string_view());
+  const auto dot = name.find('.');
+  if (!written || dot == std::string_view::npos || dot == 0 || dot + 1 == name.size() ||
+      name.find('.', dot + 1) != std::string_view::npos)
+    fail(where, "expected section.key=value, e.g. --set grid.nx=64");
+  const std::string_view section = name.substr(0, dot);
+  const std::string_view key = name.substr(dot + 1);
+  if (!find_section(section)) fail(where, unknown_section_message(section));
+  const KeyDef* d = find_key(section, key);
+  if (!d) fail(where, unknown_key_message(section, key));
+
+  const std::string text(trim(std::string_view(override_text).substr(eq + 1)));
+  const std::string shown = one_line(text, 200);
+  assign(*d, c, read_value(*d, text, shown, where), shown, where);
+  settings.record(*d, where, shown);
 }
 
 }  // namespace granhydro::config

@@ -3,12 +3,17 @@
 // the member itself). The reader, `--set`, validate(), to_toml and docs/config.md all walk this
 // table, so a new member needs one row in key_table.cpp and nothing else here.
 // The default of every key is SimConfig{}'s member: the table holds no defaults of its own.
+// Below the table: where a key got its value, and errors placed there. A place is "run.toml:12:6"
+// (file, line, column) or "--set grid.nx=64"; every message starts with it, so that it names the
+// line to fix.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "granhydro/config/config_error.hpp"
 #include "granhydro/config/run_config.hpp"
 
 namespace granhydro::config {
@@ -90,5 +95,26 @@ struct Overloaded : Fs... {
 };
 template <class... Fs>
 Overloaded(Fs...) -> Overloaded<Fs...>;
+
+// ---- where a key got its value ----
+
+struct SetAt {
+  std::string where;  // "run.toml:12:6" or "--set grid.nx=64"
+  std::string raw;    // the value as written there
+  int order = 0;      // which setting came later: the file in reading order, then each --set
+};
+using SetMap = std::map<const KeyDef*, SetAt>;
+
+// The settings of one parse, in the order they happened.
+struct Settings {
+  SetMap at;
+  int last = 0;
+  void record(const KeyDef& d, const std::string& where, const std::string& raw) { at[&d] = SetAt{where, raw, ++last}; }
+};
+
+// "where: message", or the message alone when there is no place (a config built in code).
+[[noreturn]] inline void fail(const std::string& where, const std::string& message) {
+  throw ConfigError(where.empty() ? message : where + ": " + message);
+}
 
 }  // namespace granhydro::config

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "source_text.hpp"
+#include "toml_reader.hpp"
 
 namespace granhydro::config {
 

@@ -3,7 +3,6 @@
 #include "toml_guard.hpp"
 
 #include "value_text.hpp"
-#include "where.hpp"
 
 namespace granhydro::config {
 namespace {

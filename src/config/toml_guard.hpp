@@ -7,7 +7,7 @@
 // toml++ reads the text. Delete this file once toml++ >= 3.4 is the oldest one supported.
 #include <string>
 
-#include "source_text.hpp"
+#include "toml_reader.hpp"
 
 namespace granhydro::config {
 

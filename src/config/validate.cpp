@@ -1,12 +1,14 @@
 // Validation in one place (validate.hpp), and the public validate().
 #include "validate.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 
+#include "assign.hpp"
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/config/sweep_plan.hpp"
-#include "problem_checks.hpp"
 #include "value_text.hpp"
 
 namespace granhydro::config {
@@ -102,6 +104,102 @@ void check_has_an_end(const SimConfig& c, const SetMap* set) {
     fail(where, "run.max_steps alone needs an end time: set run.t_end > 0 (the plate is not driven)");
 }
 
+// ---- the [problem] keys against the grid ----
+// The [problem] keys (and the shaken layer's single-mode seed, init.mode) against the grid, which no
+// single key's range can say. Only the chosen problem's keys are checked: a shaken-layer run keeps the
+// defaults of the others whatever its box (problem.position's default, the middle of the default box,
+// may lie outside a small one).
+
+// Where a key got its value ("run.toml:12", "--set grid.nx=64"), or "" where it kept its default.
+using KeyLocator = std::function<std::string(const char* key)>;
+
+// A wavelength needs a few cells for the MUSCL reconstruction to carry it at all.
+constexpr int kCellsPerWavelength = 4;
+
+// As to_toml writes a float ("168.0", "1e-06"), so messages read as the resolved config does.
+std::string number(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+const char* axis_letter(int dir) { return dir == 0 ? "x" : (dir == 1 ? "y" : "z"); }
+
+const char* problem_words(ProblemKind k) {
+  switch (k) {
+    case ProblemKind::riemann: return "the riemann problem";
+    case ProblemKind::sound_wave: return "a sound_wave";
+    case ProblemKind::shear_wave: return "a shear_wave";
+    default: return "the problem";
+  }
+}
+
+struct Along {
+  int dir;
+  int cells;
+  double length;
+  std::string n_key, L_key;  // "grid.nx", "grid.Lx"
+};
+
+Along along(const SimConfig& c, Axis a) {
+  const int dir = static_cast<int>(a);
+  const GridConfig& g = c.grid;
+  const int cells[3] = {g.nx, g.ny, g.nz};
+  const double lengths[3] = {g.Lx, g.Ly, g.Lz};
+  return Along{dir, cells[dir], lengths[dir], std::string("grid.n") + axis_letter(dir),
+               std::string("grid.L") + axis_letter(dir)};
+}
+
+// Throws a one-line ConfigError that names the [problem] key and the key it conflicts with,
+// placed where the [problem] key was set (else the other key, else problem.name).
+void check_problem(const SimConfig& c, const KeyLocator& where) {
+  const ProblemConfig& p = c.problem;
+  const bool wave = p.name == ProblemKind::sound_wave || p.name == ProblemKind::shear_wave;
+  const auto refuse = [&](const char* key, const std::string& other, const std::string& message) {
+    std::string at = where(key);
+    if (at.empty()) at = where(other.c_str());
+    if (at.empty()) at = where("problem.name");
+    throw ConfigError(at.empty() ? message : at + ": " + message);
+  };
+  if (p.name == ProblemKind::shaken_layer) {
+    // The single-mode seed of [init] along x, as a wave's modes.
+    const int most = c.grid.nx / kCellsPerWavelength;
+    if (c.init.mode > most)
+      refuse("init.mode", "grid.nx",
+             "init.mode = " + std::to_string(c.init.mode) + " is out of range: a wavelength needs at least " +
+                 std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) +
+                 " for grid.nx = " + std::to_string(c.grid.nx));
+    return;
+  }
+  if (p.name != ProblemKind::riemann && !wave) return;  // uniform: no direction
+  const Along a = along(c, p.direction);
+  const std::string dir_head = std::string("problem.direction = \"") + axis_letter(a.dir) + "\"";
+  if (a.cells < 2)
+    refuse("problem.direction", a.n_key,
+           dir_head + " has a single cell (" + a.n_key + " = 1): " + problem_words(p.name) +
+               " needs more than one cell along its direction");
+  if (p.name == ProblemKind::riemann) {
+    if (!(p.position > 0 && p.position < a.length))
+      refuse("problem.position", a.L_key,
+             "problem.position = " + number(p.position) + " is out of range: must be a number in (0, " + a.L_key +
+                 ") for " + dir_head + "; " + a.L_key + " = " + number(a.length));
+    return;
+  }
+  // A wave is a periodic function of x: along z that needs the box to be periodic there too.
+  if (a.dir == 2 && !c.grid.periodic_z)
+    refuse("problem.direction", "grid.periodic_z",
+           dir_head + " has walls (grid.periodic_z = false): " + problem_words(p.name) +
+               " needs a periodic direction; set grid.periodic_z = true");
+  const int most = a.cells / kCellsPerWavelength;
+  if (p.modes > most)
+    refuse("problem.modes", a.n_key,
+           "problem.modes = " + std::to_string(p.modes) + " is out of range: a wavelength needs at least " +
+               std::to_string(kCellsPerWavelength) + " cells, so at most " + std::to_string(most) + " for " + a.n_key +
+               " = " + std::to_string(a.cells));
+}
+
 }  // namespace
 
 void check_range(const KeyDef& d, double x, const std::string& head, const std::string& where) {
@@ -134,6 +232,27 @@ void check_config(const SimConfig& c, const SetMap* set) {
     const SetAt* s = d ? setting_of(*d, set) : nullptr;
     fail(s ? s->where : "", msg);
   }
+}
+
+void check_restart_overrides(const std::vector<std::string>& overrides, const std::string& checkpoint) {
+  for (const std::string& o : overrides) {
+    const std::optional<std::string_view> name = override_name(o);
+    if (!name) continue;
+    const auto dot = name->find('.');
+    const std::string_view section = name->substr(0, dot);
+    if (dot == std::string_view::npos || section == "run" || section == "output") continue;
+    const std::string key(*name);
+    throw ConfigError("--set " + o + ": " + key + " cannot change on a restart: a restart continues " + checkpoint +
+                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
+                      "change); start a new run from its config.toml to change " +
+                      key);
+  }
+}
+
+void check_restart_grid(const SimConfig& c, int nx, int ny, int nz) {
+  const GridConfig& g = c.grid;
+  if (g.nx != nx || g.ny != ny || g.nz != nz)
+    throw ConfigError("the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
 }
 
 }  // namespace granhydro::config

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "parse_helpers.hpp"
 
@@ -164,6 +165,32 @@ TEST(ConfigMessages, ChecksAcrossKeysBlameTheLaterSetting) {
   EXPECT_EQ(parse_error("[init]\nnu0 = 0.62\n[granular]\nnu_cap = 0.55\nnu_max = 0.6\n"),
             "x.toml:5:10: init.nu0 = 0.62 is out of range: must be a number in (0, granular.nu_max); "
             "granular.nu_max = 0.6");
+}
+
+TEST(ConfigMessages, RestartKeepsTheCheckpointsPhysicsAndGrid) {
+  using granhydro::parse_restart_config;
+  const std::string text = granhydro::to_toml(granhydro::SimConfig{});
+  const auto restart_error = [&](const std::vector<std::string>& overrides, int nx = 168) {
+    return granhydro_test::error_of([&] { parse_restart_config(text, "A/checkpoint.h5", overrides, nx, 1, 160); });
+  };
+  EXPECT_EQ(restart_error({"run.max_steps=30", "granular.e=0.9"}),
+            "--set granular.e=0.9: granular.e cannot change on a restart: a restart continues A/checkpoint.h5 with "
+            "the checkpoint's own physics, grid and numerics (only run.* and output.* keys may change); start a new "
+            "run from its config.toml to change granular.e");
+  // The name as written, spaces around it dropped; refused before the reader sees it, typo or not.
+  EXPECT_EQ(restart_error({" granular.ell_max = 5"}).substr(0, 64),
+            "--set  granular.ell_max = 5: granular.ell_max cannot change on a");
+  EXPECT_EQ(restart_error({"gird.nx=3"}).substr(0, 41), "--set gird.nx=3: gird.nx cannot change on");
+  // An override that is no section.key is the reader's to refuse.
+  EXPECT_EQ(restart_error({"grid"}), "--set grid: expected section.key=value, e.g. --set grid.nx=64");
+  EXPECT_EQ(restart_error({}, 64),
+            "the grid of the configuration differs from the checkpoint's; --set cannot change grid.*");
+  EXPECT_EQ(granhydro_test::error_of([] { parse_restart_config("[grid]\nnx = 0\n", "A/c.h5", {}, 0, 1, 160); }),
+            "A/c.h5 (its config):2:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
+  const granhydro::SimConfig c =
+      parse_restart_config(text, "A/checkpoint.h5", {"run.max_steps=30", "output.history_steps=5"}, 168, 1, 160);
+  EXPECT_EQ(c.run.max_steps, 30);
+  EXPECT_EQ(c.output.history_steps, 5);
 }
 
 }  // namespace

@@ -20,6 +20,13 @@ SimConfig parse_config_file(const std::string& path, const std::vector<std::stri
 SimConfig parse_config_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides = {});
 
+// The config of a restart: `text` is the resolved config that the checkpoint at `checkpoint`
+// holds, read as parse_config_text reads it ("CHECKPOINT (its config)" places messages) with the
+// overrides applied. A restart continues bit for bit, so an override of any key outside [run] and
+// [output] is refused, and the grid must stay the checkpoint's cells (nx, ny, nz). Throws ConfigError.
+SimConfig parse_restart_config(const std::string& text, const std::string& checkpoint,
+                               const std::vector<std::string>& overrides, int nx, int ny, int nz);
+
 // Every key's own range, the checks across keys (e.g. nu_cap < nu_max, snapshot_from <
 // snapshot_to), and that the run has an end (cycles of a driven plate, t_end or max_steps);
 // throws ConfigError. parse_config_* run it; call it for a config built in code.
