@@ -7,6 +7,8 @@ add_library(granhydro_io STATIC
   snapshot.cpp
   xdmf_series.cpp
   checkpoint.cpp
+  checkpoint_read.cpp
+  checkpoint_integrity.cpp
   csv_log.cpp
 )
 target_include_directories(granhydro_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
