@@ -3,7 +3,7 @@
 // problem, in the order messages and docs/config.md show them. Every use of a problem is an expansion of
 // this list, each by the layer allowed to see its column:
 // - config/ (host code, below the kernels): the enum ProblemKind (config/run_config.hpp), the spelling of
-//   problem.name (#name, src/config/key_table.cpp) and the checks against the grid (src/config/problem_checks.cpp,
+//   problem.name (#name, src/config/key_table.cpp) and the checks against the grid (src/config/validate.cpp,
 //   which defines the third column; no_grid_checks where a problem has none);
 // - problems/ (kernel code): the set-up's declaration (problems/problem.hpp) and initial_state()'s dispatch
 //   (src/problems/problem.cpp); the second column is defined in src/problems/<name>.cpp.
