@@ -27,8 +27,9 @@ SimConfig mode_box(double dt_max = 1.0, int fixed_stages = 0) {
   return c;
 }
 
-// Runs to t_end and returns the largest ratio of the step taken to the explicit parabolic limit
-// (cfl_diffusive times the smaller of the viscous and thermal limits), and the stages of a step.
+// Runs to t_end and returns the largest ratio of the step taken to the forward-Euler limit of the
+// parabolic part (the smaller of the viscous and thermal limits, without the safety factor
+// cfl_diffusive, so that the ratio does not move with the default), and the stages of a step.
 struct StepStats {
   double ratio = 0;
   int stages = 0;
@@ -36,10 +37,9 @@ struct StepStats {
 StepStats advance(Simulation& sim, double t_end) {
   StepStats st;
   while (sim.time() < t_end * (1 - 1e-12)) {
-    const double explicit_limit =
-        sim.config().numerics.cfl_diffusive * std::fmin(sim.limits().viscous, sim.limits().thermal);
+    const double euler_limit = std::fmin(sim.limits().viscous, sim.limits().thermal);
     sim.step_towards(t_end);
-    if (sim.steps() > 1) st.ratio = std::fmax(st.ratio, sim.last_dt_taken() / explicit_limit);
+    if (sim.steps() > 1) st.ratio = std::fmax(st.ratio, sim.last_dt_taken() / euler_limit);
     st.stages = std::max(st.stages, sim.last_step().sts_stages);
   }
   return st;
@@ -72,8 +72,9 @@ void expect_closed_form_decay(Mode m) {
   const double amp = mode_amplitude(m, t_end, 1.0, &rate, &st);
   const double measured = -std::log(amp) / t_end;
   EXPECT_LT(std::fabs(measured - rate) / rate, 0.02) << measured << " vs " << rate;
-  // the point of the test: steps far beyond the explicit limit, taken in a handful of stages
-  EXPECT_GT(st.ratio, 10.0);
+  // the point of the test: steps far beyond the explicit limit, taken in a handful of stages (6.4x
+  // the forward-Euler limit here, 16x the explicit scheme's step at cfl_diffusive = 0.4)
+  EXPECT_GT(st.ratio, 4.0);
   EXPECT_GE(st.stages, 2 * 4);
 }
 
@@ -178,10 +179,12 @@ namespace {
 
 // Cycle rows of the shaken column (configs/verification/shaken_column.toml, Delta z = sigma/2),
 // with the 1%-mass Ma of every step.
-std::vector<CycleRow> column_cycles(Parabolic parabolic, double cfl, int cycles) {
+// cfl_diffusive <= 0: the default.
+std::vector<CycleRow> column_cycles(Parabolic parabolic, double cfl, int cycles, double cfl_diffusive = 0) {
   SimConfig c = test::verification_config("shaken_column.toml");
   c.numerics.parabolic = parabolic;
   c.numerics.cfl = cfl;
+  if (cfl_diffusive > 0) c.numerics.cfl_diffusive = cfl_diffusive;
   Simulation sim(c);
   sim.set_per_step_diagnostics(true);
   const double P = sim.plate().period();
@@ -206,7 +209,9 @@ TEST(SuperTimeStep, ShakenColumnAgreesWithTheExplicitScheme) {
   // explicit run's dt being ~20x smaller. With the parabolic part clipped at the wall on its own
   // (no offset by the wall pressure) take-off moves to 0.402 (+4%) and this test fails.
   const int cycles = 8;
-  const std::vector<CycleRow> ex = column_cycles(Parabolic::explicit_stages, 0.4, cycles);
+  // The reference: the explicit scheme at the parabolic safety factor it was measured with (0.4);
+  // RKL2 at the default one.
+  const std::vector<CycleRow> ex = column_cycles(Parabolic::explicit_stages, 0.4, cycles, 0.4);
   const std::vector<CycleRow> sts = column_cycles(Parabolic::rkl2, 0.2, cycles);
   ASSERT_EQ(ex.size(), size_t(cycles));
   ASSERT_EQ(sts.size(), size_t(cycles));

@@ -89,7 +89,7 @@ struct NumericsConfig {
   bool transport = true;         // viscous stress and heat flux on/off (off: inviscid Euler)
   bool collisional_loss = true;  // the gamma sink on/off
   double cfl = 0.4;              // safety factor C on the acoustic limit
-  double cfl_diffusive = 0.4;    // safety factor on the viscous, thermal and cooling limits
+  double cfl_diffusive = 0.8;    // safety factor on the viscous, thermal and cooling limits (docs/numerics.md)
   Parabolic parabolic = Parabolic::rkl2;
   int sts_max_stages = 40;  // RKL2 stages per half step at most; dt is shortened beyond that
   double dt_growth = 1.2;   // dt may grow at most by this factor per step
