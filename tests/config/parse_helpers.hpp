@@ -3,6 +3,7 @@
 // ConfigError that parsing (or any call) throws.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -10,6 +11,9 @@
 #include "granhydro/config/config_file.hpp"
 
 namespace granhydro_test {
+
+// The members of SimConfig, each one key (test_config_file.cpp counts them one by one).
+constexpr std::size_t kMembers = 84;
 
 // The message of the ConfigError that f throws; fails the test if it throws nothing.
 inline std::string error_of(const std::function<void()>& f) {

@@ -1,5 +1,5 @@
-// Tests of config/: round trips, overrides, the accepted TOML syntax, validate() on configs built
-// in code, and that docs/config.md is current. The exact wording of errors is
+// Tests of config/: round trips, overrides, the accepted TOML syntax and validate() on configs built
+// in code (that docs/config.md is current: test_config_reference.cpp). The exact wording of errors is
 // test_config_messages.cpp's, the bad-config corpus (tests/config/bad/) test_bad_configs.cpp's.
 #include <gtest/gtest.h>
 
@@ -120,7 +120,7 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
 #undef GH_SAME_DOUBLE
   return d;
 }
-constexpr std::size_t kMembers = 84;
+using granhydro_test::kMembers;
 
 // A valid config in which every member differs from the default, with values that are hard to
 // print exactly (0.1 + 0.2, 1/3, a subnormal, the largest seed, a string full of escapes).
@@ -479,58 +479,6 @@ TEST(ConfigValidate, RejectsBadMembers) {
     change(c);
     EXPECT_EQ(error_of([&] { validate(c); }), expected);
   }
-}
-
-// ---- docs/config.md ----------------------------------------------------------------------
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-TEST(ConfigDocs, FileIsTheGeneratedReference) {
-  const std::string md = granhydro::config_reference_markdown();
-  const std::string file = read_all(granhydro_test::config_doc_path());
-  ASSERT_FALSE(file.empty()) << granhydro_test::config_doc_path() << " is missing or empty";
-  EXPECT_TRUE(file == md) << granhydro_test::config_doc_path()
-                          << " is out of date: cmake --build --preset openmp --target config_doc_update";
-}
-
-// Each "key = value" of to_toml(defaults) is a table row of its section with that default.
-TEST(ConfigDocs, EveryKeyHasARowWithItsDefault) {
-  const std::string md = granhydro::config_reference_markdown();
-  std::istringstream in(granhydro::to_toml(SimConfig{}));
-  std::size_t rows = 0;
-  std::size_t section_at = std::string::npos;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') {
-      section_at = md.find("\n## " + line + "\n");
-      ASSERT_NE(section_at, std::string::npos) << line;
-      continue;
-    }
-    const auto eq = line.find(" = ");
-    if (eq == std::string::npos) continue;
-    const std::string row_start = "\n| `" + line.substr(0, eq) + "` | ";
-    const auto row = md.find(row_start, section_at);
-    ASSERT_NE(row, std::string::npos) << line;
-    const std::string row_text = md.substr(row + 1, md.find('\n', row + 1) - row - 1);
-    EXPECT_NE(row_text.find("| `" + line.substr(eq + 3) + "` |"), std::string::npos) << row_text;
-    ++rows;
-  }
-  EXPECT_EQ(rows, kMembers);
-}
-
-TEST(ConfigDocs, RowsShowTypesAndRanges) {
-  const std::string md = granhydro::config_reference_markdown();
-  EXPECT_NE(md.find("| `nx` | integer | `168` | [1, 100000] | cells |"), std::string::npos);
-  EXPECT_NE(md.find("| `e` | float | `0.7` | (0, 1] | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `nu_cap` | float | `0.645` | (0, granular.nu_max) | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `slip` | string | `\"free_slip\"` | `\"no_slip\"`, `\"free_slip\"` | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `transport` | boolean | `true` | `true`, `false` | - |"), std::string::npos);
-  EXPECT_NE(md.find("| `dt_max` | float | `1.0` | > numerics.dt_min | t0 |"), std::string::npos);
-  EXPECT_NE(md.find("| `seed` | integer | `1` | >= 0 (at most 2^63 - 1) | - |"), std::string::npos);
 }
 
 }  // namespace

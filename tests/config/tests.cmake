@@ -4,6 +4,7 @@
 # no Kokkos. Included from tests/CMakeLists.txt, so relative source paths are relative to tests/.
 add_executable(config_tests
   config/test_config_file.cpp
+  config/test_config_reference.cpp
   config/test_config_messages.cpp
   config/test_toml_syntax.cpp
   config/test_bad_configs.cpp
