@@ -72,7 +72,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   constexpr std::size_t kReport = kRkl2StageSums, kRow = kRkl2StageSums + kWallFluxSums;
   static_assert(kReport == std::size(kStageReportSums) && kWallFluxSums == std::size(kWallForceSums));
   if (stage_sums_.extent(0) < size_t(s) * kRow) {
-    stage_sums_ = decltype(stage_sums_)("stage_sums", size_t(s) * kRow);
+    stage_sums_ = StageSums("stage_sums", size_t(s) * kRow);
     stage_sums_host_ = Kokkos::create_mirror_view(stage_sums_);
   }
   auto row = [&](int j, std::size_t at, std::size_t n) {

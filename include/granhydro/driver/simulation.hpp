@@ -163,8 +163,9 @@ class Simulation {
   StepInfo info_;
   KernelTimes times_;
   // A half step's RKL2 stage sums, left on the device until its end (driver/split_step.cpp).
-  Kokkos::View<double*, ExecSpace::memory_space> stage_sums_;
-  Kokkos::View<double*, ExecSpace::memory_space>::HostMirror stage_sums_host_;
+  using StageSums = Kokkos::View<double*, ExecSpace::memory_space>;
+  StageSums stage_sums_;
+  HostMirror<StageSums> stage_sums_host_;
 };
 
 }  // namespace granhydro
