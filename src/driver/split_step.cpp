@@ -55,10 +55,7 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   const double dt_euler = nc.cfl_diffusive * std::fmin(lim.viscous, lim.thermal);
   const int s = nc.sts_fixed_stages > 0 ? nc.sts_fixed_stages : rkl2_stages(tau / dt_euler);
   stages += s;
-  {
-    KernelTimes::Scope sc(times_, "update");
-    Kokkos::deep_copy(fields_.U0, fields_.U);  // Y_0
-  }
+  rkl2_begin(fields_);  // Y_0 into U0, by a swap
   const double g_eff = plate_.gravity(t);
   const bool z_walls = !cfg_.grid.periodic_z;
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};

@@ -90,8 +90,8 @@ KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long
 // has no branch.
 template <bool First, int Active>
 struct Rkl2Stage {
-  const double *U, *Y0, *Fx, *Fy, *Fz;
-  double *Yp, *M0, *W;
+  const double *U, *Y0, *Yp_in, *Fx, *Fy, *Fz;  // Y_{j-1}, Y_0, Y_{j-2}
+  double *Yp, *M0, *W;                            // Yp: where Y_j goes (Yp_in from stage 3 on)
   Strides st;
   double inv_dx, inv_dy, inv_dz;  // 1/spacing (of the active directions)
   double tau, mu, nu, mu_tilde, gamma_tilde;
@@ -112,7 +112,7 @@ struct Rkl2Stage {
       M0[a] = m;
       return U[a] + mu_tilde * tau * m;
     } else {
-      return mu * U[a] + nu * Yp[a] + (1.0 - mu - nu) * Y0[a] + tau * (mu_tilde * m + gamma_tilde * M0[a]);
+      return mu * U[a] + nu * Yp_in[a] + (1.0 - mu - nu) * Y0[a] + tau * (mu_tilde * m + gamma_tilde * M0[a]);
     }
   }
 
@@ -190,11 +190,13 @@ struct Rkl2Stage {
 
 // reduce(box, stage): the launch, its sums returned or left in a View.
 template <bool First, int Active, class Reduce>
-void launch_stage(const Fields& f, const Rkl2Coefficients& c, double tau, double T_floor, const Reduce& reduce) {
+void launch_stage(const Fields& f, int j, const Rkl2Coefficients& c, double tau, double T_floor, const Reduce& reduce) {
   const Grid& gr = f.grid;
   const double* none = nullptr;
-  const Rkl2Stage<First, Active> stage{f.U.data(),
+  // Y_0 is in U0 (rkl2_begin): stage 1 reads Y_{j-1} = Y_0 there, stage 2 Y_{j-2} = Y_0.
+  const Rkl2Stage<First, Active> stage{First ? f.U0.data() : f.U.data(),
                                        f.U0.data(),
+                                       j == 2 ? f.U0.data() : f.Y_prev.data(),
                                        gr.active(0) ? f.F[0].data() : none,
                                        gr.active(1) ? f.F[1].data() : none,
                                        gr.active(2) ? f.F[2].data() : none,
@@ -221,9 +223,9 @@ void launch_stage(const Fields& f, int s, int j, double tau, double T_floor, con
   with_active_mask(f.grid, [&](auto mask) {
     constexpr int active = decltype(mask)::value;
     if (j == 1)
-      launch_stage<true, active>(f, c, tau, T_floor, reduce);
+      launch_stage<true, active>(f, j, c, tau, T_floor, reduce);
     else
-      launch_stage<false, active>(f, c, tau, T_floor, reduce);
+      launch_stage<false, active>(f, j, c, tau, T_floor, reduce);
   });
 }
 
@@ -299,6 +301,8 @@ void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const
     reduce_each_row_into<kRkl2StageSums>("rkl2_stage", b, stage, report);
   });
 }
+
+void rkl2_begin(Fields& f) { std::swap(f.U, f.U0); }
 
 void rkl2_rotate(Fields& f) { std::swap(f.U, f.Y_prev); }
 

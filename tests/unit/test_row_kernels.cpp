@@ -237,6 +237,10 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   Kokkos::View<double*, ExecSpace::memory_space> left("stage_sums", kRkl2StageSums);
   for (const int j : {1, 2, 6}) {
     const Fields g = twin(f), h = twin(f);
+    // The contract (super_time_step.hpp): stages 1 and 2 read Y_0 from U0; the reference reads it
+    // where the arrays of the old protocol held copies of it.
+    if (j == 1) copy(g.U, g.U0);
+    if (j == 2) copy(g.Y_prev, g.U0);
     // the same stage with its report left in device memory (driver/split_step.cpp)
     rkl2_stage(h, s, j, tau, T_floor, DeviceSums<>(left.data(), kRkl2StageSums));
     const auto l = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), left);

@@ -69,8 +69,10 @@ class Rkl2Combination {
 
 // Stage j of s over tau: Y_j from U = Y_{j-1}, U0 = Y_0, Fields::Y_prev = Y_{j-2} and Fields::F (the
 // viscous fluxes of Y_{j-1}), written over Y_prev; then rkl2_rotate makes it U (and Y_{j-1} the new
-// Y_prev): the three states rotate through two arrays and U0, with no copy. Stage 1 (where
-// Y_prev is Y_0 = U0: its content is not read) also stores M(Y_0) in Fields::M0. The interior
+// Y_prev): the three states rotate through two arrays and U0, with no copy. Y_0 is read from U0
+// wherever it enters: as Y_{j-1} in stage 1 and as Y_{j-2} in stage 2, so U's content is not read
+// in stage 1 nor Y_prev's in stage 2, and rkl2_begin can move the state into U0 by a swap. Stage 1
+// also stores M(Y_0) in Fields::M0. The interior
 // primitives W follow without an EOS evaluation (n, hence g0, is fixed: p, c, the transport
 // coefficients and gamma scale with powers of T), with the temperature floor applied and counted
 // (an internal energy <= 0 included); the ghosts are left to the caller. A cell whose candidate is
@@ -86,6 +88,7 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 inline constexpr std::size_t kRkl2StageSums = 3;
 static_assert(sizeof(Rkl2StageReport) == kRkl2StageSums * sizeof(double), "a report member left out");
 void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const DeviceSums<>& report);
+void rkl2_begin(Fields& f);   // Y_0 = U into U0 by swapping the two arrays (U is then stale)
 void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
 
 // U -> the exact cooling of every interior cell over tau, from the primitives W of U, and W with
