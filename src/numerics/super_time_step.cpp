@@ -91,7 +91,7 @@ KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long
 template <bool First, int Active>
 struct Rkl2Stage {
   const double *U, *Y0, *Yp_in, *Fx, *Fy, *Fz;  // Y_{j-1}, Y_0, Y_{j-2}
-  double *Yp, *M0, *W;                            // Yp: where Y_j goes (Yp_in from stage 3 on)
+  double *Yp, *M0, *W;                          // Yp: where Y_j goes (Yp_in from stage 3 on)
   Strides st;
   double inv_dx, inv_dy, inv_dz;  // 1/spacing (of the active directions)
   double tau, mu, nu, mu_tilde, gamma_tilde;

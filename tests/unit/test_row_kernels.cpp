@@ -230,8 +230,11 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   // The stages read the last fluxes (the parabolic sub-step's: add = false).
   // A cell at rest with no internal energy (the floor), and one with a non-finite momentum.
   const int k0 = gr.gz + gr.nz / 2, j0 = gr.gy, i0 = gr.gx;
-  set_cell(f.U, IEN, k0, j0, i0, 0.0);
-  set_cell(f.U, IMX, k0 + 1, j0, i0, 0.0 / 0.0);
+  // In Y_{j-1} (U) and, for stage 1, which reads Y_{j-1} = Y_0 from U0, there too.
+  for (const Array4& Y : {f.U, f.U0}) {
+    set_cell(Y, IEN, k0, j0, i0, 0.0);
+    set_cell(Y, IMX, k0 + 1, j0, i0, 0.0 / 0.0);
+  }
   const double tau = 0.5 * sim.last_dt(), T_floor = cfg.floors.T_floor;
   const int s = 9;
   Kokkos::View<double*, ExecSpace::memory_space> left("stage_sums", kRkl2StageSums);
