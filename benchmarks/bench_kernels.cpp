@@ -32,6 +32,21 @@ Simulation& state() {
   return *sim;
 }
 
+// BD11's quasi-2D box at Delta = sigma/2 (336 x 1 x 128 cells, 168 sigma x 64 sigma), a few hundred
+// steps in: the shape of the stripes runs, for the kernels whose cost depends on the active
+// directions.
+Simulation& slice_state() {
+  static Simulation* sim = [] {
+    SimConfig c;
+    c.grid = GridConfig{336, 1, 128, 168.0, 1.0, 64.0, false};
+    c.init.perturbation = 0.05;
+    auto* s = new Simulation(c);
+    s->advance_steps(20);
+    return s;
+  }();
+  return *sim;
+}
+
 FluxParams flux_params(const Simulation& s) {
   const SimConfig& c = s.config();
   const WallRules walls = WallRules::of(c.walls, true);
@@ -121,6 +136,52 @@ void BM_Rkl2Stage(benchmark::State& st) {
   report(st, s.grid().cells(), 8.0 * (4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
 }
 BENCHMARK(BM_Rkl2Stage)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// One whole RKL2 stage as the driver takes it, fused (range 1: numerics/parabolic_stage.cpp, the
+// fluxes of each cell's faces in registers, the wall faces through F) or split (range 0: every
+// face's viscous flux into F, then rkl2_stage), on the state of BM_Rkl2Stage (slice 0) or BD11's
+// quasi-2D box (slice 1), with tau = 0.
+void BM_ParabolicStage(benchmark::State& st) {
+  Simulation& s = st.range(1) != 0 ? slice_state() : state();
+  const Grid& g = s.grid();
+  const Fields f(g, true, true);  // the state's arrays, with the fused stage's W_next
+  Kokkos::deep_copy(f.U, s.fields().U);
+  Kokkos::deep_copy(f.W, s.fields().W);
+  FluxParams p = flux_params(s);
+  p.add_to_inviscid = false;
+  Kokkos::deep_copy(f.U0, f.U);
+  Kokkos::deep_copy(f.Y_prev, f.U);
+  Kokkos::deep_copy(f.M0, 0.0);
+  Kokkos::View<double*, ExecSpace::memory_space> sums("sums", kRkl2StageSums);
+  const bool fused = st.range(0) != 0;
+  for (auto _ : st) {
+    if (fused) {
+      for (const int kf : {g.gz, g.gz + g.nz}) {  // the wall rows, as the driver computes them
+        Box b = g.faces(2);
+        b.k0 = kf;
+        b.nk = 1;
+        viscous_flux(f, 2, p, b);
+      }
+      parabolic_stage(f, p, 10, 5, 0.0, s.config().floors.T_floor, g.interior(),
+                      DeviceSums<>(sums.data(), kRkl2StageSums));
+    } else {
+      for (int d = 0; d < 3; ++d)
+        if (g.active(d)) viscous_flux(f, d, p);
+      benchmark::DoNotOptimize(rkl2_stage(f, 10, 5, 0.0, s.config().floors.T_floor));
+    }
+    Kokkos::fence();
+  }
+  // fused: reads U (5), Y0, Yp, M0 (4 each) and W (12), writes Yp (5) and W_next (12); split: the
+  // three face passes (7 + 2 x 5 each) and BM_Rkl2Stage's
+  report(
+      st, g.cells(),
+      fused ? 8.0 * (5 + 3 * 4 + 12 + 5 + 12) : 8.0 * (3 * (7 + 2 * kNCons) + 4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
+}
+BENCHMARK(BM_ParabolicStage)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"fused", "slice"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_UpdateStage(benchmark::State& st) {
   Simulation& s = state();

@@ -20,6 +20,7 @@ set(GRANHYDRO_KERNEL_SOURCES
   numerics/flux.cpp
   numerics/viscous_flux.cpp
   numerics/super_time_step.cpp
+  numerics/parabolic_stage.cpp
   numerics/update.cpp
   numerics/positivity.cpp
   numerics/timestep.cpp

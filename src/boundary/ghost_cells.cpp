@@ -48,13 +48,17 @@ void GhostCells::finish(const Array4& W) {
   for (int q = 0; q < n; ++q) fill_wall_ghosts(W, grid_, walls_, g_eff_, late_columns[q]);
 }
 
-FaceBoxes GhostCells::face_boxes(int d) const {
+FaceBoxes GhostCells::face_boxes(int d) const { return split(grid_.faces(d)); }
+
+FaceBoxes GhostCells::cell_boxes() const { return split(grid_.interior()); }
+
+FaceBoxes GhostCells::split(const Box& box) const {
   FaceBoxes b;
   if (!in_flight_) {
-    b.early = grid_.faces(d);
+    b.early = box;
     return b;
   }
-  const HaloSplit s = split_by_halo(grid_.faces(d), grid_, late_[0], late_[1]);
+  const HaloSplit s = split_by_halo(box, grid_, late_[0], late_[1]);
   b.early = s.inner;
   b.lates = s.rims;
   for (int r = 0; r < s.rims; ++r) b.late[r] = s.rim[r];

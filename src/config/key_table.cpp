@@ -19,6 +19,11 @@ const Choices& choices_for(Parabolic) {
   static const Choices c{{"explicit", int(Parabolic::explicit_stages)}, {"rkl2", int(Parabolic::rkl2)}};
   return c;
 }
+const Choices& choices_for(Rkl2Kernel) {
+  static const Choices c{
+      {"auto", int(Rkl2Kernel::automatic)}, {"fused", int(Rkl2Kernel::fused)}, {"split", int(Rkl2Kernel::split)}};
+  return c;
+}
 const Choices& choices_for(Limiter) {
   static const Choices c{{"minmod", int(Limiter::minmod)}, {"mc", int(Limiter::mc)}};
   return c;
@@ -196,6 +201,12 @@ const std::vector<KeyDef>& key_table() {
        "super-time-stepping of them (Strang split) and the exact local collisional cooling, so only "
        "sound sets dt",
        GH_FIELD(numerics.parabolic)},
+      {"numerics", "rkl2_kernel", any(), any(), "-",
+       "auto: fused on a GPU, split on CPU cores; fused: each RKL2 stage one kernel that forms the "
+       "viscous fluxes of each cell's faces itself (half the bytes); split: every face's flux into "
+       "memory, then the stage (the faster with the state in a CPU's cache). The same numbers either "
+       "way (docs/performance.md)",
+       GH_FIELD(numerics.rkl2_kernel)},
       {"numerics", "sts_max_stages", ge(2), le(1000), "stages",
        "rkl2: at most this many stages per half step; dt is shortened so that it suffices",
        GH_FIELD(numerics.sts_max_stages)},

@@ -16,6 +16,7 @@
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/mesh/loops.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
 
 namespace granhydro {
 namespace {
@@ -61,7 +62,7 @@ MemoryEstimate estimate_memory(const SimConfig& c, bool restart, const RankShare
   const double cells = share.whole_outputs ? double(c.grid.nx) * double(c.grid.ny) * double(c.grid.nz) : block;
   const double ghosted = double(g.NX()) * double(g.NY()) * double(g.NZ());
   MemoryEstimate m;
-  m.fields = Fields::bytes(g, uses_super_time_stepping(c.numerics));
+  m.fields = Fields::bytes(g, uses_super_time_stepping(c.numerics), uses_fused_stage(c.numerics));
   // Host buffers, in values: the initial state (kNCons ghosted arrays); a checkpoint (the conserved
   // copy, then HDF5's in-memory image and its copy: 3 x kNCons); a snapshot (9 fields, then 2 x the
   // image). Device backends also mirror U (checkpoint) and W (snapshot) to the host.

@@ -38,10 +38,11 @@ Simulation::Simulation(const SimConfig& cfg, const Decomposition& d, const Commu
       decomposition_(checked(d, comm)),
       comm_(comm),
       whole_(whole_grid_of(cfg.grid)),
-      fields_(block_of(whole_, d), uses_super_time_stepping(cfg.numerics)),
+      fields_(block_of(whole_, d), uses_super_time_stepping(cfg.numerics), uses_fused_stage(cfg.numerics)),
       ghosts_(fields_.grid, d, comm, cfg.grid.periodic_z, cfg.walls),
       plate_(Plate::from(cfg.drive)),
-      split_(uses_super_time_stepping(cfg.numerics)) {
+      split_(uses_super_time_stepping(cfg.numerics)),
+      fused_stage_(uses_fused_stage(cfg.numerics)) {
   HostArray h("U_init", int(kNCons), fields_.grid.NZ(), fields_.grid.NY(), fields_.grid.NX());
   initial_state(cfg_, fields_.grid, h);
   Kokkos::deep_copy(fields_.U, h);

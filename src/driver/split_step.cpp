@@ -2,6 +2,7 @@
 // C(dt/2) P(dt/2) H(dt) P(dt/2) C(dt/2), symmetric, so second order (Strang).
 #include <cmath>
 #include <iterator>
+#include <vector>
 
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/simulation.hpp"
@@ -61,12 +62,13 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
   fp.add_to_inviscid = false;
   const bool walls = !cfg_.grid.periodic_z && fields_.grid.active(2);
-  // Each stage leaves its sums (the report, then the wall's flux sums) in a row of stage_sums_;
-  // the host reads them once, at the half step's end: one wait and one reduction over the ranks a
-  // half step, not one a stage, and on a GPU the stages queue without a fence (timed unfenced:
-  // their time falls on the read). A stage that left a cell unwritten does not stop the later
-  // ones; the step is retaken all the same, and what they did is discarded with it.
-  constexpr std::size_t kReport = kRkl2StageSums, kRow = kRkl2StageSums + kWallFluxSums;
+  // Each stage leaves its sums (the wall's flux sums, then the report of each box of cells it ran
+  // on) in a row of stage_sums_; the host reads them once, at the half step's end: one wait and
+  // one reduction over the ranks a half step, not one a stage, and on a GPU the stages queue without
+  // a fence (timed unfenced: their time falls on the read). A stage that left a cell unwritten does
+  // not stop the later ones; the step is retaken all the same, and what they did is discarded with
+  // it.
+  constexpr std::size_t kReport = kRkl2StageSums, kBoxes = 5, kRow = kWallFluxSums + kBoxes * kReport;
   static_assert(kReport == std::size(kStageReportSums) && kWallFluxSums == std::size(kWallForceSums));
   if (stage_sums_.extent(0) < size_t(s) * kRow) {
     stage_sums_ = StageSums("stage_sums", size_t(s) * kRow);
@@ -75,27 +77,73 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   auto row = [&](int j, std::size_t at, std::size_t n) {
     return DeviceSums<>(stage_sums_.data() + (j - 1) * kRow + at, n);
   };
+  const WallFaces wall_faces = WallFaces::of(fields_.grid, walls);
+  auto wall_rows = [&](const Box& faces) {  // the plate's and the ceiling's faces of these columns
+    KernelTimes::Scope sc(times_, "viscous_flux");
+    for (const int kf : {wall_faces.plate, wall_faces.ceiling}) {
+      Box b = faces;
+      b.k0 = kf;
+      b.nk = 1;
+      if (b.size() > 0) viscous_flux(fields_, 2, fp, b);
+    }
+  };
+  std::vector<int> ran(std::size_t(s), 0);  // per stage, a bit for each box of cells it ran on
+  // Stage j fused (numerics/parabolic_stage.cpp): one kernel on the cells that read no ghost in
+  // flight, then, once the messages have landed, on the rest; only the wall faces go through F[2]
+  // first, with their rules. W(Y_j) goes into W_next.
+  auto fused_stage = [&](int j) {
+    const FaceBoxes cells = ghosts_.cell_boxes();
+    FaceBoxes z;
+    if (walls) {
+      z = ghosts_.face_boxes(2);
+      KernelTimes::Scope sc(times_, "viscous_flux");
+      inviscid_wall_flux(fields_, fp);
+    }
+    if (walls) wall_rows(z.early);
+    auto stage = [&](const Box& b, int box) {
+      KernelTimes::Scope sc(times_, "rkl2_stage");
+      ran[std::size_t(j - 1)] |= 1 << box;
+      parabolic_stage(fields_, fp, s, j, tau, cfg_.floors.T_floor, b, row(j, kWallFluxSums + box * kReport, kReport));
+    };
+    if (cells.early.size() > 0) stage(cells.early, 0);
+    finish_ghosts();
+    if (walls) {
+      for (int r = 0; r < z.lates; ++r) wall_rows(z.late[r]);
+      KernelTimes::Scope sc(times_, "diagnostics");  // this stage's wall faces
+      wall_flux_sums(fields_, row(j, 0, kWallFluxSums));
+    }
+    for (int r = 0; r < cells.lates; ++r) stage(cells.late[r], 1 + r);
+  };
+  // Stage j split: every face's viscous flux into F (the early faces while messages travel), then
+  // the stage reads them back; W(Y_j) is W(Y_{j-1}) rescaled in place.
+  auto split_stage = [&](int j) {
+    if (walls) {
+      KernelTimes::Scope sc(times_, "viscous_flux");
+      inviscid_wall_flux(fields_, fp);
+    }
+    each_face_box([&](int d, const Box& faces) {
+      KernelTimes::Scope sc(times_, "viscous_flux");
+      viscous_flux(fields_, d, fp, faces);
+    });
+    if (walls) {  // this stage's fluxes (the stage below leaves them as they are)
+      KernelTimes::Scope sc(times_, "diagnostics");
+      wall_flux_sums(fields_, row(j, 0, kWallFluxSums));
+    }
+    KernelTimes::Scope sc(times_, "rkl2_stage");
+    ran[std::size_t(j - 1)] = 1;
+    rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor, row(j, kWallFluxSums, kReport));
+  };
   {
     KernelTimes::Unfenced queue(times_);
     for (int j = 1; j <= s; ++j) {
-      if (walls) {
-        KernelTimes::Scope sc(times_, "viscous_flux");
-        inviscid_wall_flux(fields_, fp);
-      }
-      each_face_box([&](int d, const Box& faces) {
-        KernelTimes::Scope sc(times_, "viscous_flux");
-        viscous_flux(fields_, d, fp, faces);
-      });
-      if (walls) {  // this stage's fluxes (the stage below leaves them as they are)
-        KernelTimes::Scope sc(times_, "diagnostics");
-        wall_flux_sums(fields_, row(j, kReport, kWallFluxSums));
-      }
-      {
-        KernelTimes::Scope sc(times_, "rkl2_stage");
-        rkl2_stage(fields_, s, j, tau, cfg_.floors.T_floor, row(j, 0, kReport));
+      if (fused_stage_) {
+        fused_stage(j);
+        rkl2_rotate_primitives(fields_);
+      } else {
+        split_stage(j);
       }
       rkl2_rotate(fields_);
-      begin_ghosts(t);  // the next stage's fluxes land them
+      begin_ghosts(t);  // the next stage lands them
     }
   }
   {
@@ -108,11 +156,15 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   Rkl2Combination plate_sum(s), ceiling_sum(s);
   for (int j = 1; j <= s; ++j) {
     const double* at = sums + (j - 1) * kRow;
+    double report[kReport] = {};  // the boxes' reports added in order (one box: its report itself)
+    for (std::size_t box = 0; box < kBoxes; ++box)
+      if ((ran[std::size_t(j - 1)] >> box & 1) != 0)
+        for (std::size_t q = 0; q < kReport; ++q) report[q] += at[kWallFluxSums + box * kReport + q];
     Rkl2StageReport r;
-    unpack(kStageReportSums, r, at);
+    unpack(kStageReportSums, r, report);
     if (r.inadmissible > 0) return false;
     if (walls) {
-      const WallForces f = wall_forces_of(fields_.grid, at + kReport);
+      const WallForces f = wall_forces_of(fields_.grid, at);
       plate_sum.add(j, f.plate);
       ceiling_sum.add(j, f.ceiling);
     }

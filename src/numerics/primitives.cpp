@@ -14,7 +14,8 @@ struct ConsToPrim {
   Array4 U, W, cache;
   Granular g;
   double n_floor, T_floor, vol;
-  bool reuse;  // take x from the cache where n is the cached one
+  bool reuse;      // take x from the cache where n is the cached one
+  double x_floor;  // g0's pow at the density floor (g0_power of its volume fraction)
 
   // Host backends: one (k, j) row per launch index (mesh/loops.hpp, reduce_each_row), so no index
   // is decoded per cell (two 64-bit divisions per cell were a third of this kernel) and the counters
@@ -36,11 +37,14 @@ struct ConsToPrim {
   }
 
   // A row on a host backend, in chunks and in four loops, so that the two loops doing the work
-  // vectorise: (1) flag the cells that need a floor, are bad or lie past the cap; (2) the pow of
-  // g0 for every cell (a library call, scalar), or with reuse the cached one where n is the cached
-  // n, and the cache updated; (3) primitives and cell_eos_below_cap from it,
-  // vectorised; (4) the flagged cells again through cell(), which applies floors and counts.
-  // (3) gives bit for bit what cell() gives for the cells it keeps.
+  // vectorise: (1) flag the cells that are bad, lie past the cap or need the temperature floor, and
+  // those that need only the density floor (the dilute gas above a layer: most of a tall box, every
+  // pass), whose floored state it forms as cell() does; (2) the pow of g0 for every cell (a library
+  // call, scalar), or with reuse the cached one where n is the cached n, or the floor density's,
+  // taken once a launch, and the cache updated; (3) primitives and cell_eos_below_cap_with from it,
+  // vectorised, the density floor written back into U; (4) the flagged cells again through cell(),
+  // which applies the floors and counts, and the density floor's counts in the cells' order.
+  // (3) and (4) give bit for bit what cell() gives for the cells they keep.
   KOKKOS_FORCEINLINE_FUNCTION void row_counts(const int k, const int j, const int i0, const int i1, double c[6]) const {
 #if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
     for (int i = i0; i < i1; ++i) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
@@ -54,34 +58,57 @@ struct ConsToPrim {
     constexpr int kChunk = 64;
     for (int c0 = i0; c0 < i1; c0 += kChunk) {
       const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
-      double nu[kChunk], x[kChunk], special[kChunk];
+      // special: cell() takes the cell; floored: only the density floor, taken here (its mass
+      // and energy added in dm, dE)
+      double nu[kChunk], x[kChunk], special[kChunk], floored[kChunk], dm[kChunk], dE[kChunk];
       GRANHYDRO_IVDEP
       for (int i = c0; i < c1; ++i) {
-        const double n = u[i], mx = u[su + i], my = u[2 * su + i], mz = u[3 * su + i], E = u[4 * su + i];
+        const double n0 = u[i], mx0 = u[su + i], my0 = u[2 * su + i], mz0 = u[3 * su + i], E0 = u[4 * su + i];
         // x - x == 0 exactly when x is finite (is_finite without its &&), and & rather than &&:
         // no branches, so the loop stays vectorisable
-        const bool finite = (n - n == 0.0) & (mx - mx == 0.0) & (my - my == 0.0) & (mz - mz == 0.0) & (E - E == 0.0);
+        const bool finite =
+            (n0 - n0 == 0.0) & (mx0 - mx0 == 0.0) & (my0 - my0 == 0.0) & (mz0 - mz0 == 0.0) & (E0 - E0 == 0.0);
+        // cell()'s density floor: n raised at fixed u and T
+        const bool lift = finite & (n0 > 0.0) & (n0 < self.n_floor);
+        const double s = self.n_floor / n0;
+        const double n = lift ? self.n_floor : n0;
+        const double E = lift ? E0 * s : E0;
         const double inv_n = 1.0 / n;
-        const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
+        const double ux = (lift ? mx0 * s : mx0) * inv_n, uy = (lift ? my0 * s : my0) * inv_n,
+                     uz = (lift ? mz0 * s : mz0) * inv_n;
         const double T = (E - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
         const double v = self.g.volume_fraction(n);
-        const bool plain = finite & (n > 0.0) & !(n < self.n_floor) & (T >= self.T_floor) & !(v > self.g.nu_cap);
+        const bool plain = finite & (n0 > 0.0) & (T >= self.T_floor) & !(v > self.g.nu_cap);
         special[i - c0] = plain ? 0.0 : 1.0;
+        floored[i - c0] = plain & lift ? 1.0 : 0.0;
+        dm[i - c0] = (self.n_floor - n0) * self.vol;
+        dE[i - c0] = (s - 1.0) * E0 * self.vol;
         nu[i - c0] = plain ? v : 0.5 * self.g.nu_cap;  // a harmless argument for the pow
       }
       for (int i = c0; i < c1; ++i) {
-        const bool plain = special[i - c0] == 0.0;
-        x[i - c0] = self.reuse && plain && u[i] == key[i] ? cached_x[i] : self.g.g0_power(nu[i - c0]);
-        key[i] = plain ? u[i] : -1.0;  // a floored cell's x is not its density's
+        const bool plain = special[i - c0] == 0.0, lift = floored[i - c0] != 0.0;
+        const double n = lift ? self.n_floor : u[i];
+        x[i - c0] =
+            lift ? self.x_floor : (self.reuse && plain && n == key[i] ? cached_x[i] : self.g.g0_power(nu[i - c0]));
+        key[i] = plain ? n : -1.0;  // a cell cell() takes: its x is not its density's
         cached_x[i] = x[i - c0];
       }
       GRANHYDRO_IVDEP
       for (int i = c0; i < c1; ++i) {
-        const double n = u[i];
+        const bool lift = floored[i - c0] != 0.0;
+        const double n0 = u[i], s = self.n_floor / n0;
+        const double n = lift ? self.n_floor : n0;
+        const double mx = lift ? u[su + i] * s : u[su + i], my = lift ? u[2 * su + i] * s : u[2 * su + i];
+        const double mz = lift ? u[3 * su + i] * s : u[3 * su + i], E = lift ? u[4 * su + i] * s : u[4 * su + i];
         const double inv_n = 1.0 / n;
-        const double ux = u[su + i] * inv_n, uy = u[2 * su + i] * inv_n, uz = u[3 * su + i] * inv_n;
-        const double T = (u[4 * su + i] - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
+        const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
+        const double T = (E - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
         const CellEos q = self.g.template cell_eos_below_cap_with<C>(n, T, x[i - c0]);
+        u[i] = n;  // the floor written back (a cell cell() takes keeps its U for it)
+        u[su + i] = mx;
+        u[2 * su + i] = my;
+        u[3 * su + i] = mz;
+        u[4 * su + i] = E;
         w[PN * sw + i] = n;
         w[PVX * sw + i] = ux;
         w[PVY * sw + i] = uy;
@@ -95,8 +122,15 @@ struct ConsToPrim {
         w[PGAM * sw + i] = q.gamma;
         w[PDUF * sw + i] = q.dufour;
       }
-      for (int i = c0; i < c1; ++i)
-        if (special[i - c0] != 0.0) cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
+      for (int i = c0; i < c1; ++i) {
+        if (special[i - c0] != 0.0) {
+          cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
+        } else if (floored[i - c0] != 0.0) {  // cell()'s counts of the density floor
+          c[0] += 1.0;
+          c[1] += dm[i - c0];
+          c[3] += dE[i - c0];
+        }
+      }
     }
 #endif
   }
@@ -158,9 +192,17 @@ struct ConsToPrim {
 
 FloorReport compute_primitives(const Fields& f, const Granular& g, const FloorConfig& floors, bool reuse_g0) {
   FloorReport r;
+  const double n_floor = g.number_density(floors.nu_floor);
   with_closure(g.closure, [&](auto closure) {
-    const ConsToPrim<decltype(closure)> kernel{
-        f.U, f.W, f.eos_cache, g, g.number_density(floors.nu_floor), floors.T_floor, f.grid.cell_volume(), reuse_g0};
+    const ConsToPrim<decltype(closure)> kernel{f.U,
+                                               f.W,
+                                               f.eos_cache,
+                                               g,
+                                               n_floor,
+                                               floors.T_floor,
+                                               f.grid.cell_volume(),
+                                               reuse_g0,
+                                               g.g0_power(g.volume_fraction(n_floor))};
     reduce_each_row("primitives", f.grid.interior(), kernel, r.nu_floor_cells, r.mass_added, r.T_floor_cells,
                     r.energy_added, r.cap_cells, r.bad_cells);
     return 0;

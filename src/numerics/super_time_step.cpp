@@ -6,6 +6,7 @@
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/mesh/row_pointers.hpp"
 #include "granhydro/numerics/positivity.hpp"
+#include "rkl2_cell.hpp"
 
 namespace granhydro {
 
@@ -65,37 +66,15 @@ void Rkl2Combination::add(int j, double w) {
 
 namespace {
 
-// W of a cell whose T changed at fixed n (so fixed g0): p scales with T, c, mu, lambda and kappa
-// with sqrt(T), gamma and the density-gradient heat-flux coefficient with T^{3/2}. No EOS
-// evaluation. Within the RKL2 stages (FreezeDufour) PDUF keeps the value of the half step's start:
-// -dufour grad n is then a fixed flux of that half step (n is fixed too), a source the parabolic
-// operator is stepped around, not a part of it (super_time_step.hpp).
-// On the raw offsets (mesh/row_pointers.hpp): variable v of the cell at o is W[v*sv + o].
-template <bool FreezeDufour>
-KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long o, double T) {
-  const double ratio = T / W[PT * sv + o], root = kmath::sqrt(ratio);
-  W[PT * sv + o] = T;
-  W[PP * sv + o] *= ratio;
-  W[PC * sv + o] *= root;
-  W[PMU * sv + o] *= root;
-  W[PLAM * sv + o] *= root;
-  W[PKAP * sv + o] *= root;
-  W[PGAM * sv + o] *= ratio * root;
-  if constexpr (!FreezeDufour) W[PDUF * sv + o] *= ratio * root;
-}
-
-// Branch-free per cell (selects instead of early returns, every variable written out), on the raw
-// offsets of mesh/row_pointers.hpp so that a host row vectorises; First: stage 1, which also
-// stores M(Y_0); Active: the active directions (mesh/row_pointers.hpp), so that the divergence
-// has no branch.
+// The stage that reads M(Y_{j-1}) from the face fluxes in F (viscous_flux); the cell itself is
+// rkl2_cell.hpp's. On the raw offsets of mesh/row_pointers.hpp so that a host row vectorises;
+// Active: the active directions (mesh/row_pointers.hpp), so that the divergence has no branch.
 template <bool First, int Active>
 struct Rkl2Stage {
-  const double *U, *Y0, *Yp_in, *Fx, *Fy, *Fz;  // Y_{j-1}, Y_0, Y_{j-2}
-  double *Yp, *M0, *W;                          // Yp: where Y_j goes (Yp_in from stage 3 on)
+  Rkl2Cell<First, false> cell;
+  const double *Fx, *Fy, *Fz;
   Strides st;
   double inv_dx, inv_dy, inv_dz;  // 1/spacing (of the active directions)
-  double tau, mu, nu, mu_tilde, gamma_tilde;
-  double T_floor, vol;
 
   // -div F of variable v: M(Y_{j-1}); there is no mass flux in the parabolic part.
   KOKKOS_FORCEINLINE_FUNCTION double rate(int v, long o) const {
@@ -106,52 +85,9 @@ struct Rkl2Stage {
     if constexpr ((Active & 4) != 0) d += (Fz[a + st.sk] - Fz[a]) * inv_dz;
     return -d;
   }
-  KOKKOS_FORCEINLINE_FUNCTION double stage(int v, long o, double m) const {
-    const long a = v * st.sv + o;
-    if constexpr (First) {
-      M0[a] = m;
-      return U[a] + mu_tilde * tau * m;
-    } else {
-      return mu * U[a] + nu * Yp_in[a] + (1.0 - mu - nu) * Y0[a] + tau * (mu_tilde * m + gamma_tilde * M0[a]);
-    }
-  }
-
-  // The cell at offset o; what it adds to the three sums is returned, not added, so that a row can
-  // sum them in order after its vectorised loop.
   KOKKOS_FORCEINLINE_FUNCTION void update(long o, double& flagged, double& T_cell, double& energy) const {
-    const long sv = st.sv;
-    const double n = U[IDN * sv + o];
-    const double mx = stage(IMX, o, rate(IMX, o)), my = stage(IMY, o, rate(IMY, o)), mz = stage(IMZ, o, rate(IMZ, o));
-    double E = stage(IEN, o, rate(IEN, o));
-    // A non-finite candidate is not written (the driver retakes the step). n > 0 is unchanged.
-    const double inv_n = 1.0 / n;
-    const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
-    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
-    const double eint = E - ekin;
-    const bool ok = is_finite(eint) && is_finite(ekin);
-    flagged = ok ? 0.0 : 1.0;
-    // The temperature floor, counted: it also catches an internal energy <= 0, which a cell near
-    // T = 0 can reach at any dt (the stress work through its faces and the change of its own
-    // kinetic energy balance only to O(dt)); retaking the step would not help there.
-    const double T_raw = eint * (2.0 / 3.0) * inv_n;
-    const bool floor = ok && !(T_raw >= T_floor);
-    const double E_floor = ekin + 1.5 * n * T_floor;
-    T_cell = floor ? 1.0 : 0.0;
-    energy = floor ? (E_floor - E) * vol : 0.0;
-    E = floor ? E_floor : E;
-    const double T = floor ? T_floor : T_raw;
-    // Y_j is written over Y_{j-2} (Fields::Y_prev), which no later stage needs; the caller then
-    // swaps the two arrays' roles (rkl2_rotate), so no copy of Y_{j-1} is made.
-    Yp[IDN * sv + o] = n;
-    Yp[IMX * sv + o] = ok ? mx : U[IMX * sv + o];
-    Yp[IMY * sv + o] = ok ? my : U[IMY * sv + o];
-    Yp[IMZ * sv + o] = ok ? mz : U[IMZ * sv + o];
-    Yp[IEN * sv + o] = ok ? E : U[IEN * sv + o];
-    // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too.
-    W[PVX * sv + o] = ok ? ux : W[PVX * sv + o];
-    W[PVY * sv + o] = ok ? uy : W[PVY * sv + o];
-    W[PVZ * sv + o] = ok ? uz : W[PVZ * sv + o];
-    rescale_to_temperature<true>(W, sv, o, ok ? T : W[PT * sv + o]);
+    const double m[kNCons] = {0.0, rate(IMX, o), rate(IMY, o), rate(IMZ, o), rate(IEN, o)};
+    cell.update(o, m, flagged, T_cell, energy);
   }
 
   // Device backends: one cell per thread.
@@ -193,27 +129,14 @@ template <bool First, int Active, class Reduce>
 void launch_stage(const Fields& f, int j, const Rkl2Coefficients& c, double tau, double T_floor, const Reduce& reduce) {
   const Grid& gr = f.grid;
   const double* none = nullptr;
-  // Y_0 is in U0 (rkl2_begin): stage 1 reads Y_{j-1} = Y_0 there, stage 2 Y_{j-2} = Y_0.
-  const Rkl2Stage<First, Active> stage{First ? f.U0.data() : f.U.data(),
-                                       f.U0.data(),
-                                       j == 2 ? f.U0.data() : f.Y_prev.data(),
+  const Rkl2Stage<First, Active> stage{rkl2_cell<First, false>(f, j, c, tau, T_floor, f.W),
                                        gr.active(0) ? f.F[0].data() : none,
                                        gr.active(1) ? f.F[1].data() : none,
                                        gr.active(2) ? f.F[2].data() : none,
-                                       f.Y_prev.data(),
-                                       f.M0.data(),
-                                       f.W.data(),
                                        Strides::of(f.U),
                                        gr.active(0) ? 1.0 / gr.dx : 0.0,
                                        gr.active(1) ? 1.0 / gr.dy : 0.0,
-                                       gr.active(2) ? 1.0 / gr.dz : 0.0,
-                                       tau,
-                                       c.mu,
-                                       c.nu,
-                                       c.mu_tilde,
-                                       c.gamma_tilde,
-                                       T_floor,
-                                       gr.cell_volume()};
+                                       gr.active(2) ? 1.0 / gr.dz : 0.0};
   reduce(gr.interior(), stage);
 }
 

@@ -13,7 +13,7 @@
 namespace granhydro_test {
 
 // The members of SimConfig, each one key (test_config_file.cpp counts them one by one).
-constexpr std::size_t kMembers = 84;
+constexpr std::size_t kMembers = 85;
 
 // The message of the ConfigError that f throws; fails the test if it throws nothing.
 inline std::string error_of(const std::function<void()>& f) {

@@ -65,6 +65,7 @@ std::vector<std::string> differing_members(const SimConfig& a, const SimConfig& 
   GH_SAME_DOUBLE(numerics.cfl);
   GH_SAME_DOUBLE(numerics.cfl_diffusive);
   GH_SAME(numerics.parabolic);
+  GH_SAME(numerics.rkl2_kernel);
   GH_SAME(numerics.sts_max_stages);
   GH_SAME_DOUBLE(numerics.dt_growth);
   GH_SAME_DOUBLE(numerics.dt_min);
@@ -160,6 +161,7 @@ SimConfig every_member_changed() {
   c.numerics.cfl = 1.0;
   c.numerics.cfl_diffusive = 0.25;
   c.numerics.parabolic = Parabolic::explicit_stages;
+  c.numerics.rkl2_kernel = Rkl2Kernel::split;
   c.numerics.sts_max_stages = 7;
   c.numerics.dt_growth = 10.0;
   c.numerics.dt_min = 1.2345678901234567e-12;

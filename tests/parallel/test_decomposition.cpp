@@ -262,6 +262,21 @@ TEST(Decomposed, BlocksThatOverlapTheirHaloWithTheirInnerFacesAreBitwiseTheSeria
   expect_decomposition_independent(c, cycles(c, 0.3), false);
 }
 
+// The fused RKL2 stage (numerics.rkl2_kernel = "fused": numerics/parabolic_stage.cpp), whose cells
+// are split around the messages in flight as the faces are, and whose wall faces are taken in the
+// same two parts: bitwise the serial run, with room for the overlap and through the first impact.
+TEST(Decomposed, FusedStagesOverlappingTheHaloAreBitwiseTheSerialRun) {
+  SimConfig c = overlapping();
+  c.numerics.rkl2_kernel = Rkl2Kernel::fused;
+  expect_decomposition_independent(c, cycles(c, 0.3), false);
+}
+
+TEST(Decomposed, FusedStagesInAShakenLayerAtTheFirstImpactAreBitwiseTheSerialRun) {
+  SimConfig c = shaken(24, 1, 40, 3.0);
+  c.numerics.rkl2_kernel = Rkl2Kernel::fused;
+  expect_decomposition_independent(c, cycles(c, 1.1), true);
+}
+
 TEST(Decomposed, TheHaloWithoutOverlapIsBitwiseTheSerialRunToo) {
   ::setenv("GRANHYDRO_HALO_OVERLAP", "0", 1);
   const SimConfig c = overlapping();

@@ -2,11 +2,13 @@
 // The kernels as they were before the row-pointer rewrite of issue 21 (commit c881c3f:
 // src/numerics/viscous_flux.cpp, super_time_step.cpp, update.cpp, timestep.cpp): View-indexed, one
 // cell at a time, with runtime branches for the inactive directions. Kept as the reference the
-// vectorised kernels must match bit for bit (test_row_kernels.cpp); not used by the solver.
+// vectorised kernels must match bit for bit (test_row_kernels.cpp); not used by the solver. The
+// primitives' cell-by-cell form, likewise, for the host rows that floor the density themselves.
 #include "granhydro/boundary/wall_faces.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/numerics/positivity.hpp"
 #include "granhydro/numerics/stencil.hpp"
+#include "granhydro/physics/granular.hpp"
 
 namespace granhydro {
 namespace reference {
@@ -259,6 +261,56 @@ struct Cooling {
     energy += floor ? 1.5 * n * (T_floor - T_cool) * vol : 0.0;
     U(IEN, k, j, i) += 1.5 * n * (T_new - T);
     rescale_to_temperature<false>(W, k, j, i, T_new);
+  }
+};
+
+// The primitives cell by cell (src/numerics/primitives.cpp's cell(), which its device path and the
+// cells its host rows set aside still run), with the floors applied and counted there: the
+// reference for the host rows, which take the density-floored cells in their vectorised loops.
+template <class C>
+struct ConsToPrim {
+  Array4 U, W;
+  Granular g;
+  double n_floor, T_floor, vol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, const int j, const int i, double& nu_cells, double& mass,
+                                         double& T_cells, double& energy, double& cap, double& bad) const {
+    double n = U(IDN, k, j, i);
+    const double mx = U(IMX, k, j, i), my = U(IMY, k, j, i), mz = U(IMZ, k, j, i);
+    double E = U(IEN, k, j, i);
+    if (!(n > 0.0) || !is_finite(n) || !is_finite(mx) || !is_finite(my) || !is_finite(mz) || !is_finite(E)) {
+      bad += 1.0;
+      n = n_floor;
+      E = 1.5 * n * T_floor;
+    }
+    if (n < n_floor) {
+      const double s = n_floor / n;
+      nu_cells += 1.0;
+      mass += (n_floor - n) * vol;
+      energy += (s - 1.0) * E * vol;
+      n = n_floor;
+      U(IDN, k, j, i) = n;
+      U(IMX, k, j, i) = mx * s;
+      U(IMY, k, j, i) = my * s;
+      U(IMZ, k, j, i) = mz * s;
+      E *= s;
+      U(IEN, k, j, i) = E;
+    }
+    const double inv_n = 1.0 / n;
+    const double ux = U(IMX, k, j, i) * inv_n, uy = U(IMY, k, j, i) * inv_n, uz = U(IMZ, k, j, i) * inv_n;
+    const double ekin = 0.5 * n * (ux * ux + uy * uy + uz * uz);
+    double T = (E - ekin) * ((2.0 / 3.0) * inv_n);
+    if (!(T >= T_floor)) {
+      T_cells += 1.0;
+      const double Enew = ekin + 1.5 * n * T_floor;
+      energy += (Enew - E) * vol;
+      T = T_floor;
+      U(IEN, k, j, i) = Enew;
+    }
+    if (g.volume_fraction(n) > g.nu_cap) cap += 1.0;
+    const CellEos q = g.template cell_eos_with<C>(n, T);
+    const double w[kNPrim] = {n, ux, uy, uz, T, q.p, q.c, q.mu, q.lambda, q.kappa, q.gamma, q.dufour};
+    for (int v = 0; v < kNPrim; ++v) W(v, k, j, i) = w[v];
   }
 };
 

@@ -9,6 +9,7 @@
 #include "granhydro/config/config_file.hpp"
 #include "granhydro/driver/memory.hpp"
 #include "granhydro/mesh/fields.hpp"
+#include "granhydro/numerics/super_time_step.hpp"
 
 using namespace granhydro;
 
@@ -49,15 +50,19 @@ TEST(Memory, FieldsBytesIsWhatFieldsAllocates) {
   for (const auto& n : {std::array<int, 3>{1, 1, 64}, std::array<int, 3>{32, 1, 16}, std::array<int, 3>{8, 6, 10}}) {
     const Grid g = Grid::make(n[0], n[1], n[2], n[0], n[1], n[2]);
     for (const bool sts : {false, true}) {
-      const Fields f(g, sts);
+      const Fields f(g, sts, sts);  // with the fused stage's W_next
       double bytes =
           double(f.U.span() + f.U0.span() + f.W.span() + f.flag.span() + f.eos_cache.span()) * sizeof(double);
       for (const auto& F : f.F) bytes += double(F.span()) * sizeof(double);
-      bytes += double(f.U_step.span() + f.Y_prev.span() + f.M0.span()) * sizeof(double);
-      EXPECT_EQ(Fields::bytes(g, sts), bytes) << n[0] << " x " << n[1] << " x " << n[2] << " sts " << sts;
+      bytes += double(f.U_step.span() + f.Y_prev.span() + f.M0.span() + f.W_next.span()) * sizeof(double);
+      EXPECT_EQ(Fields::bytes(g, sts, sts), bytes) << n[0] << " x " << n[1] << " x " << n[2] << " sts " << sts;
+      EXPECT_EQ(Fields::bytes(g, sts), bytes - double(f.W_next.span()) * sizeof(double)) << "without W_next";
       SimConfig c = grid_config(n[0], n[1], n[2]);
       c.numerics.parabolic = sts ? Parabolic::rkl2 : Parabolic::explicit_stages;
-      EXPECT_LE(Fields::bytes(g, sts), estimate_memory(c).total);
+      EXPECT_LE(Fields::bytes(g, sts, uses_fused_stage(c.numerics)), estimate_memory(c).total);
+      c.numerics.rkl2_kernel = Rkl2Kernel::fused;  // the estimate counts W_next when it is allocated
+      EXPECT_EQ(uses_fused_stage(c.numerics), sts);
+      EXPECT_LE(Fields::bytes(g, sts, sts), estimate_memory(c).total);
     }
   }
 }

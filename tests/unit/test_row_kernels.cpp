@@ -9,14 +9,17 @@
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "granhydro/diagnostics/totals.hpp"
 #include "granhydro/driver/simulation.hpp"
+#include "granhydro/mesh/halo_split.hpp"
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/numerics/flux.hpp"
+#include "granhydro/numerics/primitives.hpp"
 #include "granhydro/numerics/super_time_step.hpp"
 #include "granhydro/numerics/timestep.hpp"
 #include "granhydro/numerics/update.hpp"
@@ -52,7 +55,7 @@ void copy(const Array4& to, const Array4& from) { Kokkos::deep_copy(to, from); }
 
 // The arrays a kernel reads and writes, as a second set: the reference runs on these.
 Fields twin(const Fields& f) {
-  Fields g(f.grid, true);
+  Fields g(f.grid, true, true);  // with the fused stage's W_next
   copy(g.U, f.U);
   copy(g.U0, f.U0);
   copy(g.W, f.W);
@@ -266,6 +269,101 @@ TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   }
 }
 
+// The interior cells of two arrays of one grid (a kernel that writes only those).
+void expect_same_interior(const Array4& a, const Array4& b, const Grid& gr, const std::string& what) {
+  const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  const auto y = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  long differ = 0;
+  std::string first;
+  for (int v = 0; v < int(a.extent(0)); ++v)
+    for (int k = gr.gz; k < gr.gz + gr.nz; ++k)
+      for (int j = gr.gy; j < gr.gy + gr.ny; ++j)
+        for (int i = gr.gx; i < gr.gx + gr.nx; ++i)
+          if (std::memcmp(&x(v, k, j, i), &y(v, k, j, i), sizeof(double)) != 0) {
+            if (differ++ == 0)
+              first = std::to_string(v) + " at " + std::to_string(k) + "," + std::to_string(j) + "," +
+                      std::to_string(i) + ": " + std::to_string(x(v, k, j, i)) + " against " +
+                      std::to_string(y(v, k, j, i));
+          }
+  EXPECT_EQ(differ, 0) << what << ": " << differ << " differ, the first variable " << first;
+}
+
+// The fused stage (numerics/parabolic_stage.cpp) against the split pair it replaces in the driver
+// (viscous_flux on every face, then rkl2_stage), on the same developed state with a floored and a
+// non-finite cell: Y_j, W(Y_j), M(Y_0) and the report, bit for bit; on the whole interior in one
+// box, and on the boxes a decomposed run splits it into (mesh/halo_split.hpp), each with its own
+// report.
+TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
+  const Case c = GetParam();
+  Simulation sim(layer(c));
+  sim.advance_steps(40);
+  const Fields& f = sim.fields();
+  const Grid& gr = f.grid;
+  copy(f.U0, f.U);
+  sim.advance_steps(1);
+  copy(f.Y_prev, f.U);
+  sim.advance_steps(1);
+  const SimConfig& cfg = sim.config();
+  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
+               true,         sim.plate().g_eff(sim.time())};
+  p.add_to_inviscid = false;
+  const int k0 = gr.gz + gr.nz / 2, j0 = gr.gy, i0 = gr.gx;
+  for (const Array4& Y : {f.U, f.U0}) {
+    set_cell(Y, IEN, k0, j0, i0, 0.0);
+    set_cell(Y, IMX, k0 + 1, j0, i0, 0.0 / 0.0);
+  }
+  const double tau = 0.5 * sim.last_dt(), T_floor = cfg.floors.T_floor;
+  const int s = 9;
+  Kokkos::View<double*, ExecSpace::memory_space> left("stage_sums", 5 * kRkl2StageSums);
+  for (const bool split : {false, true})
+    for (const int j : {1, 2, 6}) {
+      inviscid_wall_flux(f, p);  // the wall rule's bound, as the driver computes it first
+      const Fields g = twin(f);
+      Fields h = twin(f);
+      // split: every face into F, then the stage
+      for (int d = 0; d < 3; ++d)
+        if (gr.active(d)) viscous_flux(g, d, p);
+      const Rkl2StageReport a = rkl2_stage(g, s, j, tau, T_floor);
+      // fused: the wall faces only into F (the driver's wall rows), then the fused stage
+      if (gr.active(2))
+        for (const int kf : {gr.gz, gr.gz + gr.nz}) {
+          Box b = gr.faces(2);
+          b.k0 = kf;
+          b.nk = 1;
+          viscous_flux(h, 2, p, b);
+        }
+      Box boxes[5] = {gr.interior()};
+      int n = 1;
+      if (split) {
+        const HaloSplit hs = split_by_halo(gr.interior(), gr, true, true);
+        boxes[0] = hs.inner;
+        for (int r = 0; r < hs.rims; ++r) boxes[n++] = hs.rim[r];
+      }
+      Kokkos::deep_copy(left, 0.0);
+      for (int b = 0; b < n; ++b)
+        parabolic_stage(h, p, s, j, tau, T_floor, boxes[b],
+                        DeviceSums<>(left.data() + b * kRkl2StageSums, kRkl2StageSums));
+      const auto l = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), left);
+      double sums[kRkl2StageSums] = {};
+      for (int b = 0; b < n; ++b)
+        for (std::size_t q = 0; q < kRkl2StageSums; ++q) sums[q] += l(b * kRkl2StageSums + q);
+      const std::string at = "stage " + std::to_string(j) + (split ? ", split boxes" : "");
+      expect_same_interior(h.Y_prev, g.Y_prev, gr, at + ": Y_j");
+      expect_same_interior(h.W_next, g.W, gr, at + ": primitives");
+      if (j == 1) expect_same_interior(h.M0, g.M0, gr, at + ": M(Y_0)");
+      EXPECT_EQ(a.inadmissible, 1.0) << at;
+      EXPECT_GE(a.T_floor_cells, 1.0) << at;
+      EXPECT_EQ(sums[0], a.inadmissible) << at;
+      EXPECT_EQ(sums[1], a.T_floor_cells) << at;
+      if (split)  // the boxes' energies added in another order
+        EXPECT_NEAR(sums[2], a.energy_added, 1e-12 * std::abs(a.energy_added)) << at;
+      else
+        EXPECT_TRUE(same_bytes(sums[2], a.energy_added)) << at << ": " << sums[2] << " against " << a.energy_added;
+      // the fused stage reads W and leaves it as it was
+      expect_same_bytes(h.W, f.W, at + ": W(Y_{j-1}) untouched");
+    }
+}
+
 // The update stage (every integrator's), the step limits (both forms) and the exact cooling on the
 // same states, with the fluxes of an unsplit stage.
 TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
@@ -323,6 +421,72 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
     EXPECT_TRUE(same_bytes(a.energy_added, b.energy_added)) << at;
     if (tau > 1.0) {
       EXPECT_GT(a.T_floor_cells, 0.0) << at << ": the case must floor some cells";
+    }
+  }
+}
+
+// The primitives' host rows, which take the cells that need only the density floor in their
+// vectorised loops (issue 21), against the cell-by-cell kernel on the same conserved state: U (the
+// floors written back), W and every count and sum, byte for byte. The state has the dilute gas of
+// a developed layer (cells below the floor each pass), plus cells set below the floor, one also
+// below the temperature floor after it, one past the cap and one non-finite.
+TEST_P(RowKernels, PrimitivesFloorTheDensityAsTheCellByCellKernelByteForByte) {
+  const Case c = GetParam();
+  Simulation sim(layer(c));
+  sim.advance_steps(40);
+  const Fields& f = sim.fields();
+  const Grid& gr = f.grid;
+  const SimConfig& cfg = sim.config();
+  const Granular g(cfg.granular);
+  const double n_floor = g.number_density(cfg.floors.nu_floor);
+  const int k0 = gr.gz + gr.nz - 2, j0 = gr.gy, i0 = gr.gx;
+  {  // the top row a gas below the floor (u = 0.3, T = 0.5), each cell's density another fraction of it
+    auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.U);
+    for (int j = gr.gy; j < gr.gy + gr.ny; ++j)
+      for (int i = gr.gx; i < gr.gx + gr.nx; ++i) {
+        const double n = (0.2 + 0.7 * (i - gr.gx) / gr.nx) * n_floor;
+        U(IDN, k0 + 1, j, i) = n;
+        U(IMX, k0 + 1, j, i) = 0.3 * n;
+        U(IMY, k0 + 1, j, i) = -0.3 * n;
+        U(IMZ, k0 + 1, j, i) = 0.3 * n;
+        U(IEN, k0 + 1, j, i) = 0.5 * n * 0.27 + 1.5 * n * 0.5;
+      }
+    Kokkos::deep_copy(f.U, U);
+  }
+  set_cell(f.U, IDN, k0, j0, i0, 0.3 * n_floor);
+  set_cell(f.U, IDN, k0 - 1, j0, i0, 0.9 * n_floor);
+  for (const int v : {IMX, IMY, IMZ}) set_cell(f.U, v, k0 - 1, j0, i0, 0.0);
+  set_cell(f.U, IEN, k0 - 1, j0, i0, 1e-30);                // below the temperature floor once lifted too
+  const double n_cap = g.number_density(0.999 * g.nu_max);  // past the cap, at rest with T = 1
+  set_cell(f.U, IDN, gr.gz, j0, i0, n_cap);
+  for (const int v : {IMX, IMY, IMZ}) set_cell(f.U, v, gr.gz, j0, i0, 0.0);
+  set_cell(f.U, IEN, gr.gz, j0, i0, 1.5 * n_cap);
+  // Then the same with a non-finite cell too (the energy's sum is NaN then: not compared).
+  for (const bool nan : {false, true}) {
+    if (nan) set_cell(f.U, IMY, gr.gz + 1, j0, i0, 0.0 / 0.0);
+    const Fields h = twin(f), r = twin(f);
+    const FloorReport a = compute_primitives(h, g, cfg.floors);
+    FloorReport b;
+    with_closure(g.closure, [&](auto closure) {
+      const reference::ConsToPrim<decltype(closure)> k{r.U, r.W, g, n_floor, cfg.floors.T_floor, gr.cell_volume()};
+      reduce_each_row("reference_primitives", gr.interior(), row_sums<6>(k), b.nu_floor_cells, b.mass_added,
+                      b.T_floor_cells, b.energy_added, b.cap_cells, b.bad_cells);
+      return 0;
+    });
+    const std::string at = nan ? "with a non-finite cell: " : "";
+    expect_same_interior(h.U, r.U, gr, at + "primitives: U");
+    expect_same_interior(h.W, r.W, gr, at + "primitives: W");
+    EXPECT_GE(a.nu_floor_cells, 2.0 + gr.nx * gr.ny) << at;
+    EXPECT_EQ(a.nu_floor_cells, b.nu_floor_cells) << at;
+    EXPECT_GE(a.T_floor_cells, 1.0) << at;
+    EXPECT_EQ(a.T_floor_cells, b.T_floor_cells) << at;
+    EXPECT_GE(a.cap_cells, 1.0) << at;
+    EXPECT_EQ(a.cap_cells, b.cap_cells) << at;
+    EXPECT_EQ(a.bad_cells, nan ? 1.0 : 0.0) << at;
+    EXPECT_EQ(a.bad_cells, b.bad_cells) << at;
+    EXPECT_TRUE(same_bytes(a.mass_added, b.mass_added)) << at << a.mass_added << " against " << b.mass_added;
+    if (!nan) {
+      EXPECT_TRUE(same_bytes(a.energy_added, b.energy_added)) << a.energy_added << " against " << b.energy_added;
     }
   }
 }

@@ -48,6 +48,9 @@ class GhostCells {
   bool in_flight() const { return in_flight_; }
   // Direction d's interior faces split around the ghosts in flight now.
   FaceBoxes face_boxes(int d) const;
+  // The interior cells split the same way (`early`: those that read no ghost in flight), for a kernel
+  // whose cells read no cell further than the ghost width away (the fused parabolic stage).
+  FaceBoxes cell_boxes() const;
   // The exchange itself, for the positivity fallback's refill of the cells it repairs.
   const HaloExchange& halo() const { return *halo_; }
 
@@ -59,6 +62,8 @@ class GhostCells {
   bool in_flight_ = false;
   double g_eff_ = 0;               // the gravity of the fill in flight (its late wall ghosts)
   bool late_[2] = {false, false};  // the directions whose ghosts are in flight (x, y)
+
+  FaceBoxes split(const Box& box) const;  // a box of faces or cells around the ghosts in flight
 };
 
 }  // namespace granhydro

@@ -16,6 +16,13 @@ enum class Integrator { euler, rk2 };  // forward Euler (BD11's first order) or 
 // obeys their explicit limits), or by RKL2 super-time-stepping, Strang-split around the hyperbolic
 // step (numerics/super_time_step.hpp), with the collisional loss integrated exactly per cell.
 enum class Parabolic { explicit_stages, rkl2 };
+// Which kernels take an RKL2 stage (numerics/super_time_step.hpp): the fused one, which forms the
+// viscous fluxes of each cell's own faces in registers (about half the bytes a stage moves: the
+// faster where memory bandwidth decides, as on a GPU), or the split pair, every face's flux into
+// memory and then the stage (the faster on host cores whose state sits in cache:
+// docs/performance.md); automatic: fused on device backends, split on host ones. The same numbers
+// either way.
+enum class Rkl2Kernel { automatic, fused, split };
 enum class Limiter { minmod, mc };                // slope limiter of the MUSCL reconstruction
 enum class Riemann { hll, rusanov };              // approximate Riemann flux of the inviscid part
 enum class WallSlip { no_slip, free_slip };       // tangential velocity condition at plate and ceiling
@@ -91,6 +98,7 @@ struct NumericsConfig {
   double cfl = 0.4;              // safety factor C on the acoustic limit
   double cfl_diffusive = 0.8;    // safety factor on the viscous, thermal and cooling limits (docs/numerics.md)
   Parabolic parabolic = Parabolic::rkl2;
+  Rkl2Kernel rkl2_kernel = Rkl2Kernel::automatic;
   int sts_max_stages = 40;  // RKL2 stages per half step at most; dt is shortened beyond that
   double dt_growth = 1.2;   // dt may grow at most by this factor per step
   double dt_min = 1e-10;    // abort when dt falls below this

@@ -160,6 +160,7 @@ class Simulation {
   StepDiagnostics diag_;
   bool per_step_diagnostics_ = false;
   bool split_ = false;
+  bool fused_stage_ = false;  // RKL2 stages by the fused kernel (numerics.rkl2_kernel)
   StepInfo info_;
   KernelTimes times_;
   // A half step's RKL2 stage sums, left on the device until its end (driver/split_step.cpp).

@@ -42,8 +42,9 @@ struct Fields {
   Array4 flag;  // (1, k, j, i): the positivity-fallback round a cell was flagged in, 0 = none
   // Super-time-stepping (allocated only with it; numerics/super_time_step.hpp): the state at the
   // start of the step (where a retaken step restarts), the stage before last Y_{j-2}, and the
-  // parabolic operator of the sub-step's initial state M(Y_0). Y_0 itself is U0.
-  Array4 U_step, Y_prev, M0;
+  // parabolic operator of the sub-step's initial state M(Y_0). Y_0 itself is U0. W_next: where a
+  // fused stage writes W(Y_j) while its neighbours still read W(Y_{j-1}) in W; the two then swap.
+  Array4 U_step, Y_prev, M0, W_next;
   // (2, k, j, i): the density of the last primitives pass and the one pow of its g0 (x in
   // physics/granular.hpp's g0_power; key -1 where the cell took the floors' path). A pass whose
   // density is unchanged (the end of a split step: n is fixed through the parabolic and cooling
@@ -53,14 +54,15 @@ struct Fields {
   // Bytes the constructor allocates: every View below, ghosts included. The memory check before a
   // run (driver/memory.hpp) uses it, so a View added here must be counted here. In double: exact
   // to 2^53 bytes and never overflows, whatever the extents.
-  static double bytes(const Grid& g, bool super_time_stepping = false) {
+  static double bytes(const Grid& g, bool super_time_stepping = false, bool fused_stage = false) {
     const double cells = double(g.NX()) * double(g.NY()) * double(g.NZ());
-    const int sts = super_time_stepping ? 3 * int(kNCons) : 0;
+    const int sts = super_time_stepping ? 3 * int(kNCons) + (fused_stage ? int(kNPrim) : 0) : 0;
     return double(sizeof(double)) * cells *
            double(2 * int(kNCons) + int(kNPrim) + 1 + 2 + int(kNCons) * g.active_dims() + sts);
   }
 
-  explicit Fields(const Grid& g, bool super_time_stepping = false) : grid(g) {
+  // fused_stage: the fused RKL2 stage's W_next too (numerics/super_time_step.hpp, uses_fused_stage).
+  explicit Fields(const Grid& g, bool super_time_stepping = false, bool fused_stage = false) : grid(g) {
     const int NX = g.NX(), NY = g.NY(), NZ = g.NZ();
     U = Array4("U", int(kNCons), NZ, NY, NX);
     U0 = Array4("U0", int(kNCons), NZ, NY, NX);
@@ -74,6 +76,7 @@ struct Fields {
       U_step = Array4("U_step", int(kNCons), NZ, NY, NX);
       Y_prev = Array4("Y_prev", int(kNCons), NZ, NY, NX);
       M0 = Array4("M0", int(kNCons), NZ, NY, NX);
+      if (fused_stage) W_next = Array4("W_next", int(kNPrim), NZ, NY, NX);
     }
   }
 };

@@ -19,6 +19,7 @@
 //   reduce_each_flat_cell(name, box, f, ...)    one flat index per cell on every backend
 //   sum_each_cell(name, box, f), sum_each_row   one sum, returned
 //   reduce_each_row_into<N>(name, box, f, sums)  N sums left in a View (DeviceSums): no wait
+//   reduce_each_row_block_into<N>(...)           the same, f.rows(k0, k1, j, i0, i1, v...) a few rows up k
 //   reduce_each_flat_cell_into<N>(...)           the same, one flat index per cell
 // values: doubles (summed), Kokkos reducers (Kokkos::Min<double>(x), ...), or, for a kernel that
 // declares an array value_type (value_count, init, join, as Kokkos's array reductions), one View.
@@ -67,7 +68,11 @@ namespace loops_detail {
 
 // What one index of a launch stands for: a (k, j) row whose cells the launcher walks, a row handed
 // whole to the kernel's row(), or one cell.
-enum class Step { cells_of_row, row, cell };
+enum class Step { cells_of_row, row, row_block, cell };
+
+// The rows a host iteration of Step::row_block hands over: a kernel carries what a row shares with
+// the next along k (the fused parabolic stage's z faces) through up to this many rows.
+constexpr int kRowBlock = 8;
 
 template <Step S>
 constexpr Step on(bool host) {
@@ -76,6 +81,7 @@ constexpr Step on(bool host) {
 
 template <Step S>
 long extent(const Box& b) {
+  if constexpr (S == Step::row_block) return long(b.nj) * ((b.nk + kRowBlock - 1) / kRowBlock);
   return S == Step::cell ? b.size() : long(b.nj) * b.nk;
 }
 
@@ -85,6 +91,10 @@ KOKKOS_FORCEINLINE_FUNCTION void visit(const F& f, const Box& b, const long idx,
     int k, j, i;
     b.index(idx, k, j, i);
     f(k, j, i, v...);
+  } else if constexpr (S == Step::row_block) {
+    const int r = int(idx), j = b.j0 + r % b.nj, k0 = b.k0 + (r / b.nj) * kRowBlock;
+    const int k1 = k0 + kRowBlock < b.k0 + b.nk ? k0 + kRowBlock : b.k0 + b.nk;
+    f.rows(k0, k1, j, b.i0, b.i0 + b.ni, v...);
   } else {
     const int r = int(idx), j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
     // Bounds in locals: the compiler cannot prove the kernel's stores leave b alone, and a bound
@@ -198,6 +208,10 @@ struct SumsIntoArray {
   KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1, double* v) const {
     f.row(k, j, i0, i1, v[n]...);
   }
+  KOKKOS_INLINE_FUNCTION void rows(const int k0, const int k1, const int j, const int i0, const int i1,
+                                   double* v) const {
+    f.rows(k0, k1, j, i0, i1, v[n]...);
+  }
   KOKKOS_INLINE_FUNCTION void init(double* v) const { ((v[n] = 0.0), ...); }
   template <class D, class S>
   KOKKOS_INLINE_FUNCTION void join(D dst, S src) const {
@@ -255,6 +269,17 @@ template <std::size_t N, class Space = ExecSpace, class F>
 void reduce_each_row_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
   using namespace loops_detail;
   reduce<Space, on<Step::row>(is_host_execution_space<Space>())>(
+      name, b, sums_into_array(f, std::make_index_sequence<N>()), sums);
+}
+
+// The same for a kernel that also provides rows(k0, k1, j, i0, i1, v...) on host backends: up to
+// loops_detail::kRowBlock consecutive rows of one j at once, which it walks up k (and adds to the
+// sums in that order). A thread's rows come in another order than reduce_each_row's where the box
+// has several j, so sums may differ from its in the last bits there (one j: the same bits).
+template <std::size_t N, class Space = ExecSpace, class F>
+void reduce_each_row_block_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
+  using namespace loops_detail;
+  reduce<Space, on<Step::row_block>(is_host_execution_space<Space>())>(
       name, b, sums_into_array(f, std::make_index_sequence<N>()), sums);
 }
 

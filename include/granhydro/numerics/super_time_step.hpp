@@ -19,6 +19,13 @@
 // into Y_s: rkl2_survival); a non-finite stage is not written and reported, and the driver
 // retakes the step with half the dt.
 //
+// A stage is taken by one of two sets of kernels with the same arithmetic, so the same bits
+// (numerics.rkl2_kernel): the split pair, viscous_flux on every face into F and then rkl2_stage,
+// or the fused parabolic_stage, which forms each cell's face fluxes itself and writes W(Y_j) into
+// W_next while its neighbours read W(Y_{j-1}): 46 doubles a cell and stage instead of 90 in 3D
+// (docs/performance.md), the choice for a GPU; on host cores, where a stage's state sits in cache
+// and the fused kernel computes the faces shared across y twice, the split pair is the faster.
+//
 // The density-gradient heat flux -dufour grad n of the Garzo-Dufty closure is not diffusive in
 // T: dufour ~ T^{3/2} makes -div(dufour grad n) a first-derivative (advective) term in T, whose
 // eigenvalues are not the negative reals RKL2's stability polynomial is built for. P therefore
@@ -34,6 +41,7 @@
 // round-off.
 #include <cstddef>
 
+#include "granhydro/config/run_config.hpp"
 #include "granhydro/mesh/fields.hpp"
 #include "granhydro/mesh/loops.hpp"
 
@@ -88,6 +96,21 @@ Rkl2StageReport rkl2_stage(const Fields& f, int s, int j, double tau, double T_f
 inline constexpr std::size_t kRkl2StageSums = 3;
 static_assert(sizeof(Rkl2StageReport) == kRkl2StageSums * sizeof(double), "a report member left out");
 void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const DeviceSums<>& report);
+
+// The fused stage: the same stage with M(Y_{j-1}) formed from the viscous fluxes of each cell's own
+// faces (p: the run's flux parameters, add_to_inviscid unused), which never go through F; only the
+// plate's and the ceiling's faces are read from F[2], where viscous_flux must have put them (with
+// their rules) for this stage. W(Y_j) goes into Fields::W_next, the ghosts of W(Y_{j-1}) in W must be
+// filled, and rkl2_rotate_primitives then makes W_next W. On `cells`, a box of interior cells (a
+// decomposed run's inner cells first, while its messages travel). The same bits as viscous_flux on
+// every face followed by rkl2_stage.
+struct FluxParams;
+// Whether a run takes its RKL2 stages fused (numerics.rkl2_kernel; automatic: on device backends).
+bool uses_fused_stage(const NumericsConfig& n);
+void parabolic_stage(const Fields& f, const FluxParams& p, int s, int j, double tau, double T_floor, const Box& cells,
+                     const DeviceSums<>& report);
+void rkl2_rotate_primitives(Fields& f);  // swap W and W_next after a fused stage
+
 void rkl2_begin(Fields& f);   // Y_0 = U into U0 by swapping the two arrays (U is then stale)
 void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
 
