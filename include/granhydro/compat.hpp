@@ -30,6 +30,11 @@ using ExecSpace = Kokkos::Serial;
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 #endif
 using Policy = Kokkos::RangePolicy<ExecSpace>;
+// R indices, the last the fastest on every backend (so that neighbouring threads, or a host's inner
+// loop, walk contiguous memory), none decoded from a flat index: for the launches that walk ghost
+// layers or message buffers rather than a box (boundary/).
+template <int R>
+using IndexPolicy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<R, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
 
 // Fully unroll the short loop that follows (over velocity components or conserved variables), so
 // that the loop around a kernel's body is the one the compiler vectorises: gcc otherwise

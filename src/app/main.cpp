@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   cmd_run->add_option("config", run.config_path, "TOML configuration file");
   cmd_run->add_option("--set", run.overrides, "override a key: section.key=value (repeatable)");
   cmd_run->add_option("--restart", run.restart_path,
-                      "continue from this checkpoint with its config; only run.* and output.* may be --set");
+                      "continue from this checkpoint with its config; only run.*, output.* and numerics.rkl2_kernel "
+                      "may be --set");
   cmd_run->add_flag("--overwrite", run.overwrite, "replace the run in an existing, non-empty output folder");
   cmd_run->add_flag("--quiet", run.quiet, "no progress lines");
   cmd_run->add_option("--ranks-x", run.ranks_x, "under mpirun: ranks across x (default: chosen)")

@@ -85,7 +85,7 @@ int load_run(const RunOptions& opt, int ranks_on_node, SimConfig& cfg, std::uniq
         why = e.what();
         return 2;
       }
-      // only run.* and output.* may change, on the checkpoint's grid (config/validate.cpp)
+      // only run.*, output.* and numerics.rkl2_kernel may change, on the checkpoint's grid (config/validate.cpp)
       cfg = parse_restart_config(restart->config, opt.restart_path, opt.overrides, restart->grid.nx, restart->grid.ny,
                                  restart->grid.nz);
     } else {

@@ -21,14 +21,10 @@ struct SlabCopy {
   int o1_first;  // the first row
   bool pack;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    long r = idx;
-    const int g = int(r % gh);
-    r /= gh;
-    const int o1 = o1_first + int(r % e1);
-    r /= e1;
-    const int o0 = int(r % e0);
-    const int v = int(r / e0);
+  // variable, z, row, position in the slab; the buffer's slot follows from them
+  KOKKOS_INLINE_FUNCTION void operator()(const int v, const int o0, const int row, const int g) const {
+    const long idx = ((long(v) * e0 + o0) * e1 + row) * gh + g;
+    const int o1 = o1_first + row;
     const int c = first + g;
     double& cell = dir == 0 ? a(v, o0, o1, c) : a(v, o0, c, o1);
     if (pack)
@@ -84,9 +80,10 @@ void BlockHalo::post(const Array4& a, Messages& m, int dir, int o1_first, int o1
   // and unpacks index the message buffer, not a box of cells (mesh/loops.hpp): one buffer slot per
   // variable and ghost cell, in the order the neighbour unpacks them.
   // Sent: the lowest interior slab [gh, 2 gh) down, the highest [n, n + gh) up.
-  Kokkos::parallel_for("halo_pack", Policy(0, count),
+  const IndexPolicy<4> slab({0, 0, 0, 0}, {nvar, e0, o1_count, gh});
+  Kokkos::parallel_for("halo_pack", slab,
                        SlabCopy{a, Kokkos::subview(m.send, low), dir, gh, gh, e0, o1_count, o1_first, true});
-  Kokkos::parallel_for("halo_pack", Policy(0, count),
+  Kokkos::parallel_for("halo_pack", slab,
                        SlabCopy{a, Kokkos::subview(m.send, high), dir, n, gh, e0, o1_count, o1_first, true});
   if (direct_) {
     ExecSpace().fence();  // the packs are done before MPI reads the buffer
@@ -110,9 +107,10 @@ void BlockHalo::complete(const Array4& a, Messages& m) const {
   if (!direct_) Kokkos::deep_copy(Kokkos::subview(m.recv, both), Kokkos::subview(m.recv_host, both));
   // Received: the lower block's highest slab into the ghosts [0, gh), the upper block's lowest
   // into [n + gh, n + 2 gh).
-  Kokkos::parallel_for("halo_unpack", Policy(0, count),
+  const IndexPolicy<4> slab({0, 0, 0, 0}, {int(a.extent(0)), e0, m.o1_count, gh});
+  Kokkos::parallel_for("halo_unpack", slab,
                        SlabCopy{a, Kokkos::subview(m.recv, low), dir, 0, gh, e0, m.o1_count, m.o1_first, false});
-  Kokkos::parallel_for("halo_unpack", Policy(0, count),
+  Kokkos::parallel_for("halo_unpack", slab,
                        SlabCopy{a, Kokkos::subview(m.recv, high), dir, n + gh, gh, e0, m.o1_count, m.o1_first, false});
 }
 

@@ -11,16 +11,9 @@ struct PeriodicWrap {
   int b0, b1;      // first indices of the two other (array) directions, slowest first
   int e0, e1;      // and their extents
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    // idx runs over var x other0 x other1 x (2 gh) ghost positions
-    long r = idx;
-    const int gpos = int(r % (2 * gh));
-    r /= 2 * gh;
-    const int o1 = b1 + int(r % e1);
-    r /= e1;
-    const int o0 = b0 + int(r % e0);
-    r /= e0;
-    const int v = int(r);
+  // var x other0 x other1 x the 2 gh ghost positions along dir
+  KOKKOS_INLINE_FUNCTION void operator()(const int v, const int p0, const int p1, const int gpos) const {
+    const int o0 = b0 + p0, o1 = b1 + p1;
     const int c = gpos < gh ? gpos : n + gpos;  // ghost index along dir: [0, gh) or [n+gh, n+2gh)
     const int s = gpos < gh ? c + n : c - n;    // its periodic image in the interior
     if (dir == 0)
@@ -60,9 +53,9 @@ void PeriodicHalo::wrap_columns(const Array4& a, const Box& c) const {
     }
     const PeriodicWrap wrap{a, dir, dims[dir], ghosts[dir], b0, b1, e0, e1};
     const char* names[3] = {"halo_x", "halo_y", "halo_z"};
-    // Not through mesh/loops.hpp: the index runs over every variable and the ghost layers on both
+    // Not through mesh/loops.hpp: the indices run over every variable and the ghost layers on both
     // sides of one direction (a box of cells only for a single variable and side).
-    Kokkos::parallel_for(names[dir], Policy(0, long(nvar) * e0 * e1 * 2 * ghosts[dir]), wrap);
+    Kokkos::parallel_for(names[dir], IndexPolicy<4>({0, 0, 0, 0}, {nvar, e0, e1, 2 * ghosts[dir]}), wrap);
   }
 }
 

@@ -11,15 +11,10 @@ struct MirrorWalls {
   int i0, j0, NY, NX;  // the columns: [i0, i0 + NX) x [j0, j0 + NY)
   WallMirror rule;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const {
-    long r = idx;
-    const int i = i0 + int(r % NX);
-    r /= NX;
-    const int j = j0 + int(r % NY);
-    r /= NY;
-    const int layer = int(r % gz);
-    r /= gz;
-    const bool top = r > 0;
+  // side 0: below the plate, 1: above the ceiling; (c, r): the column's place in the box
+  KOKKOS_INLINE_FUNCTION void operator()(const int side, const int layer, const int r, const int c) const {
+    const int i = i0 + c, j = j0 + r;
+    const bool top = side > 0;
     // ghost index and its mirror image across the wall face
     const int kg = top ? gz + nz + layer : gz - 1 - layer;
     const int km = top ? gz + nz - 1 - layer : gz + layer;
@@ -36,9 +31,9 @@ void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& c) {
   if (grid.gz == 0 || c.ni == 0 || c.nj == 0) return;
   const MirrorWalls mirror{W, grid.nz, grid.gz, c.i0, c.j0, c.nj, c.ni, WallMirror::of(walls, grid, g_eff)};
-  // Not through mesh/loops.hpp: the index runs over the ghost layers below the plate and above the
-  // ceiling, two boxes apart, each ghost decoded with its layer and side (what the rule needs).
-  Kokkos::parallel_for("wall_ghosts", Policy(0, 2L * grid.gz * c.nj * c.ni), mirror);
+  // Not through mesh/loops.hpp: the indices run over the ghost layers below the plate and above
+  // the ceiling, two boxes apart, each ghost with its layer and side (what the rule needs).
+  Kokkos::parallel_for("wall_ghosts", IndexPolicy<4>({0, 0, 0, 0}, {2, grid.gz, c.nj, c.ni}), mirror);
 }
 
 }  // namespace granhydro

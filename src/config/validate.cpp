@@ -267,10 +267,13 @@ void check_restart_overrides(const std::vector<std::string>& overrides, const st
     const auto dot = name->find('.');
     const std::string_view section = name->substr(0, dot);
     if (dot == std::string_view::npos || section == "run" || section == "output") continue;
+    // Which kernels take the RKL2 stages changes no number (numerics/super_time_step.hpp): a
+    // checkpoint may continue with the other set, on a GPU or a CPU alike.
+    if (*name == "numerics.rkl2_kernel") continue;
     const std::string key(*name);
     throw ConfigError("--set " + o + ": " + key + " cannot change on a restart: a restart continues " + checkpoint +
-                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys may "
-                      "change); start a new run from its config.toml to change " +
+                      " with the checkpoint's own physics, grid and numerics (only run.* and output.* keys, and "
+                      "numerics.rkl2_kernel, may change); start a new run from its config.toml to change " +
                       key);
   }
 }

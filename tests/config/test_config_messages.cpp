@@ -175,8 +175,8 @@ TEST(ConfigMessages, RestartKeepsTheCheckpointsPhysicsAndGrid) {
   };
   EXPECT_EQ(restart_error({"run.max_steps=30", "granular.e=0.9"}),
             "--set granular.e=0.9: granular.e cannot change on a restart: a restart continues A/checkpoint.h5 with "
-            "the checkpoint's own physics, grid and numerics (only run.* and output.* keys may change); start a new "
-            "run from its config.toml to change granular.e");
+            "the checkpoint's own physics, grid and numerics (only run.* and output.* keys, and numerics.rkl2_kernel, "
+            "may change); start a new run from its config.toml to change granular.e");
   // The name as written, spaces around it dropped; refused before the reader sees it, typo or not.
   EXPECT_EQ(restart_error({" granular.ell_max = 5"}).substr(0, 64),
             "--set  granular.ell_max = 5: granular.ell_max cannot change on a");
@@ -188,9 +188,14 @@ TEST(ConfigMessages, RestartKeepsTheCheckpointsPhysicsAndGrid) {
   EXPECT_EQ(granhydro_test::error_of([] { parse_restart_config("[grid]\nnx = 0\n", "A/c.h5", {}, 0, 1, 160); }),
             "A/c.h5 (its config):2:6: grid.nx = 0 is out of range: must be an integer in [1, 100000]");
   const granhydro::SimConfig c =
-      parse_restart_config(text, "A/checkpoint.h5", {"run.max_steps=30", "output.history_steps=5"}, 168, 1, 160);
+      parse_restart_config(text, "A/checkpoint.h5",
+                           {"run.max_steps=30", "output.history_steps=5", "numerics.rkl2_kernel=fused"}, 168, 1, 160);
   EXPECT_EQ(c.run.max_steps, 30);
   EXPECT_EQ(c.output.history_steps, 5);
+  // the kernels of the RKL2 stages change no number: the one numerics key a restart may set
+  EXPECT_EQ(c.numerics.rkl2_kernel, granhydro::Rkl2Kernel::fused);
+  EXPECT_EQ(restart_error({"numerics.rkl2_kernel=split", "numerics.cfl=0.3"}).substr(0, 52),
+            "--set numerics.cfl=0.3: numerics.cfl cannot change o");
 }
 
 }  // namespace
