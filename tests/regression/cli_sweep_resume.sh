@@ -62,7 +62,7 @@ fi
 # SIGKILL once the second frequency has its first checkpoint
 "$exe" sweep "$work/s.toml" --set output.dir=\"$work/b\" > "$work/b1.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do [ -f "$work/b/fstar_0.3500/checkpoint.h5" ] && break; sleep 0.02; done
+for _ in $(seq 1 3000); do [ -f "$work/b/fstar_0.3500/checkpoint.h5" ] && break; sleep 0.02; done  # up to 60 s: a loaded machine
 kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 rows=$(($(wc -l < "$work/b/sweep.csv") - 1))
 [ $rows -ge 1 ] || fail "killed sweep: no row written"
