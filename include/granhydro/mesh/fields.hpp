@@ -46,7 +46,8 @@ struct Fields {
   // fused stage writes W(Y_j) while its neighbours still read W(Y_{j-1}) in W; the two then swap.
   Array4 U_step, Y_prev, M0, W_next;
   // (2, k, j, i): the density of the last primitives pass and the one pow of its g0 (x in
-  // physics/granular.hpp's g0_power; key -1 where the cell took the floors' path). A pass whose
+  // physics/granular.hpp's g0_power; key -1 where the cell took the cell-by-cell path: bad, past the
+  // cap or at the temperature floor; a cell lifted to the density floor keys that). A pass whose
   // density is unchanged (the end of a split step: n is fixed through the parabolic and cooling
   // sub-steps) takes x from here instead of calling pow again; the same argument gives the same x.
   Array4 eos_cache;

@@ -67,7 +67,7 @@ constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecS
 namespace loops_detail {
 
 // What one index of a launch stands for: a (k, j) row whose cells the launcher walks, a row handed
-// whole to the kernel's row(), or one cell.
+// whole to the kernel's row(), a few rows of one j handed whole to its rows(), or one cell.
 enum class Step { cells_of_row, row, row_block, cell };
 
 // The rows a host iteration of Step::row_block hands over: a kernel carries what a row shares with
