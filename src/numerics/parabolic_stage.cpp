@@ -171,9 +171,11 @@ struct ParabolicStage {
   }
 };
 
+// Cells: one cell per index on every backend (the device path, which a host backend never takes
+// otherwise); else the backend's own pattern.
 template <bool First, int Active, bool DensityHeat>
 void launch(const Fields& f, const FluxParams& p, int j, const Rkl2Coefficients& c, double tau, double T_floor,
-            const Box& cells, const DeviceSums<>& report) {
+            const Box& cells, const DeviceSums<>& report, bool cell_by_cell) {
   const Grid& gr = f.grid;
   const ParabolicStage<First, Active, DensityHeat> stage{rkl2_cell<First, true>(f, j, c, tau, T_floor, f.W_next),
                                                          viscous_face<0, DensityHeat, Active>(f.W, gr, p),
@@ -184,30 +186,33 @@ void launch(const Fields& f, const FluxParams& p, int j, const Rkl2Coefficients&
                                                          gr.active(0) ? 1.0 / gr.dx : 0.0,
                                                          gr.active(1) ? 1.0 / gr.dy : 0.0,
                                                          gr.active(2) ? 1.0 / gr.dz : 0.0};
-  reduce_each_row_block_into<kRkl2StageSums>("rkl2_stage", cells, stage, report);
+  if (cell_by_cell)
+    reduce_each_flat_cell_into<kRkl2StageSums>("rkl2_stage_cells", cells, stage, report);
+  else
+    reduce_each_row_block_into<kRkl2StageSums>("rkl2_stage", cells, stage, report);
 }
 
 template <bool DensityHeat>
 void launch(const Fields& f, const FluxParams& p, int s, int j, double tau, double T_floor, const Box& cells,
-            const DeviceSums<>& report) {
+            const DeviceSums<>& report, bool cell_by_cell) {
   const Rkl2Coefficients c = rkl2_coefficients(s, j);
   with_active_mask(f.grid, [&](auto mask) {
     constexpr int active = decltype(mask)::value;
     if (j == 1)
-      launch<true, active, DensityHeat>(f, p, j, c, tau, T_floor, cells, report);
+      launch<true, active, DensityHeat>(f, p, j, c, tau, T_floor, cells, report, cell_by_cell);
     else
-      launch<false, active, DensityHeat>(f, p, j, c, tau, T_floor, cells, report);
+      launch<false, active, DensityHeat>(f, p, j, c, tau, T_floor, cells, report, cell_by_cell);
   });
 }
 
 }  // namespace parabolic_kernels
 
 void parabolic_stage(const Fields& f, const FluxParams& p, int s, int j, double tau, double T_floor, const Box& cells,
-                     const DeviceSums<>& report) {
+                     const DeviceSums<>& report, bool cell_by_cell) {
   if (p.granular.has_density_heat_flux())
-    parabolic_kernels::launch<true>(f, p, s, j, tau, T_floor, cells, report);
+    parabolic_kernels::launch<true>(f, p, s, j, tau, T_floor, cells, report, cell_by_cell);
   else
-    parabolic_kernels::launch<false>(f, p, s, j, tau, T_floor, cells, report);
+    parabolic_kernels::launch<false>(f, p, s, j, tau, T_floor, cells, report, cell_by_cell);
 }
 
 void rkl2_rotate_primitives(Fields& f) { std::swap(f.W, f.W_next); }

@@ -292,7 +292,7 @@ void expect_same_interior(const Array4& a, const Array4& b, const Grid& gr, cons
 // (viscous_flux on every face, then rkl2_stage), on the same developed state with a floored and a
 // non-finite cell: Y_j, W(Y_j), M(Y_0) and the report, bit for bit; on the whole interior in one
 // box, and on the boxes a decomposed run splits it into (mesh/halo_split.hpp), each with its own
-// report.
+// report; by the host's rows and by the device path, one cell per index.
 TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
   const Case c = GetParam();
   Simulation sim(layer(c));
@@ -361,6 +361,23 @@ TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
         EXPECT_TRUE(same_bytes(sums[2], a.energy_added)) << at << ": " << sums[2] << " against " << a.energy_added;
       // the fused stage reads W and leaves it as it was
       expect_same_bytes(h.W, f.W, at + ": W(Y_{j-1}) untouched");
+      // its device path (one cell per index, every face of the cell), here on the host
+      const Fields d = twin(f);
+      if (gr.active(2)) copy(d.F[2], h.F[2]);  // the wall rows
+      Kokkos::deep_copy(left, 0.0);
+      for (int b = 0; b < n; ++b)
+        parabolic_stage(d, p, s, j, tau, T_floor, boxes[b],
+                        DeviceSums<>(left.data() + b * kRkl2StageSums, kRkl2StageSums), true);
+      const auto ld = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), left);
+      expect_same_interior(d.Y_prev, g.Y_prev, gr, at + ", cell by cell: Y_j");
+      expect_same_interior(d.W_next, g.W, gr, at + ", cell by cell: primitives");
+      if (j == 1) expect_same_interior(d.M0, g.M0, gr, at + ", cell by cell: M(Y_0)");
+      double cells_sums[kRkl2StageSums] = {};
+      for (int b = 0; b < n; ++b)
+        for (std::size_t q = 0; q < kRkl2StageSums; ++q) cells_sums[q] += ld(b * kRkl2StageSums + q);
+      EXPECT_EQ(cells_sums[0], a.inadmissible) << at << ", cell by cell";
+      EXPECT_EQ(cells_sums[1], a.T_floor_cells) << at << ", cell by cell";
+      EXPECT_NEAR(cells_sums[2], a.energy_added, 1e-12 * std::abs(a.energy_added)) << at << ", cell by cell";
     }
 }
 

@@ -107,8 +107,10 @@ void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const
 struct FluxParams;
 // Whether a run takes its RKL2 stages fused (numerics.rkl2_kernel; automatic: on device backends).
 bool uses_fused_stage(const NumericsConfig& n);
+// cell_by_cell: one cell per index on every backend, the device path (tests: a host backend takes
+// rows otherwise); the same bits, its sums in another order.
 void parabolic_stage(const Fields& f, const FluxParams& p, int s, int j, double tau, double T_floor, const Box& cells,
-                     const DeviceSums<>& report);
+                     const DeviceSums<>& report, bool cell_by_cell = false);
 void rkl2_rotate_primitives(Fields& f);  // swap W and W_next after a fused stage
 
 void rkl2_begin(Fields& f);   // Y_0 = U into U0 by swapping the two arrays (U is then stale)
