@@ -19,31 +19,26 @@ namespace {
 
 using namespace granhydro;
 
-// One shared state: a shaken layer a few hundred steps in (collision-free, layer on the plate).
+// A shaken layer on grid g, 20 steps in from rest (collision-free, layer on the plate).
+Simulation* shaken_layer(const GridConfig& g) {
+  SimConfig c;
+  c.grid = g;
+  c.init.perturbation = 0.05;
+  auto* s = new Simulation(c);
+  s->advance_steps(20);
+  return s;
+}
+
+// One shared state: BD11's layer in 3D.
 Simulation& state() {
-  static Simulation* sim = [] {
-    SimConfig c;
-    c.grid = GridConfig{84, 10, 80, 84.0, 10.0, 80.0, false};
-    c.init.perturbation = 0.05;
-    auto* s = new Simulation(c);
-    s->advance_steps(20);
-    return s;
-  }();
+  static Simulation* sim = shaken_layer(GridConfig{84, 10, 80, 84.0, 10.0, 80.0, false});
   return *sim;
 }
 
-// BD11's quasi-2D box at Delta = sigma/2 (336 x 1 x 128 cells, 168 sigma x 64 sigma), a few hundred
-// steps in: the shape of the stripes runs, for the kernels whose cost depends on the active
-// directions.
+// BD11's quasi-2D box at Delta = sigma/2 (336 x 1 x 128 cells, 168 sigma x 64 sigma): the shape of
+// the stripes runs, for the kernels whose cost depends on the active directions.
 Simulation& slice_state() {
-  static Simulation* sim = [] {
-    SimConfig c;
-    c.grid = GridConfig{336, 1, 128, 168.0, 1.0, 64.0, false};
-    c.init.perturbation = 0.05;
-    auto* s = new Simulation(c);
-    s->advance_steps(20);
-    return s;
-  }();
+  static Simulation* sim = shaken_layer(GridConfig{336, 1, 128, 168.0, 1.0, 64.0, false});
   return *sim;
 }
 

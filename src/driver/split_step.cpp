@@ -96,10 +96,12 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
     FaceBoxes z;
     if (walls) {
       z = ghosts_.face_boxes(2);
-      KernelTimes::Scope sc(times_, "viscous_flux");
-      inviscid_wall_flux(fields_, fp);
+      {
+        KernelTimes::Scope sc(times_, "viscous_flux");
+        inviscid_wall_flux(fields_, fp);
+      }
+      wall_rows(z.early);
     }
-    if (walls) wall_rows(z.early);
     auto stage = [&](const Box& b, int box) {
       KernelTimes::Scope sc(times_, "rkl2_stage");
       ran[std::size_t(j - 1)] |= 1 << box;

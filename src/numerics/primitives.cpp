@@ -38,12 +38,12 @@ struct ConsToPrim {
 
   // A row on a host backend, in chunks and in four loops, so that the two loops doing the work
   // vectorise: (1) flag the cells that are bad, lie past the cap or need the temperature floor, and
-  // those that need only the density floor (the dilute gas above a layer: most of a tall box, every
-  // pass), whose floored state it forms as cell() does; (2) the pow of g0 for every cell (a library
+  // those that need only the density floor (the dilute gas above a layer: about a third of a tall
+  // box, every pass), whose floored state it forms as cell() does; (2) the pow of g0 for every cell (a library
   // call, scalar), or with reuse the cached one where n is the cached n, or the floor density's,
   // taken once a launch, and the cache updated; (3) primitives and cell_eos_below_cap_with from it,
-  // vectorised, the density floor written back into U; (4) the flagged cells again through cell(),
-  // which applies the floors and counts, and the density floor's counts in the cells' order.
+  // vectorised; (4) the flagged cells again through cell(), which applies the floors and counts,
+  // and the density floor's counts and its U, written back, in the cells' order.
   // (3) and (4) give bit for bit what cell() gives for the cells they keep.
   KOKKOS_FORCEINLINE_FUNCTION void row_counts(const int k, const int j, const int i0, const int i1, double c[6]) const {
 #if defined(KOKKOS_ENABLE_DEBUG_BOUNDS_CHECK)
@@ -104,11 +104,6 @@ struct ConsToPrim {
         const double ux = mx * inv_n, uy = my * inv_n, uz = mz * inv_n;
         const double T = (E - 0.5 * n * (ux * ux + uy * uy + uz * uz)) * ((2.0 / 3.0) * inv_n);
         const CellEos q = self.g.template cell_eos_below_cap_with<C>(n, T, x[i - c0]);
-        u[i] = n;  // the floor written back (a cell cell() takes keeps its U for it)
-        u[su + i] = mx;
-        u[2 * su + i] = my;
-        u[3 * su + i] = mz;
-        u[4 * su + i] = E;
         w[PN * sw + i] = n;
         w[PVX * sw + i] = ux;
         w[PVY * sw + i] = uy;
@@ -125,10 +120,13 @@ struct ConsToPrim {
       for (int i = c0; i < c1; ++i) {
         if (special[i - c0] != 0.0) {
           cell(k, j, i, c[0], c[1], c[2], c[3], c[4], c[5]);
-        } else if (floored[i - c0] != 0.0) {  // cell()'s counts of the density floor
+        } else if (floored[i - c0] != 0.0) {  // cell()'s counts and U of the density floor
           c[0] += 1.0;
           c[1] += dm[i - c0];
           c[3] += dE[i - c0];
+          const double s = self.n_floor / u[i];  // U written back for these cells only
+          u[i] = self.n_floor;
+          for (int v = 1; v < kNCons; ++v) u[v * su + i] *= s;
         }
       }
     }

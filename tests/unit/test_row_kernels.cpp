@@ -188,22 +188,34 @@ void set_cell(const Array4& U, int v, int k, int j, int i, double value) {
   Kokkos::deep_copy(U, h);
 }
 
+// The layer of c after it has fallen onto the plate and been kicked (every gradient nonzero), with
+// three different states for Y_{j-1} (U), Y_0 (U0) and Y_{j-2} (Y_prev).
+void develop_three_states(Simulation& sim) {
+  const Fields& f = sim.fields();
+  sim.advance_steps(40);
+  copy(f.U0, f.U);
+  sim.advance_steps(1);
+  copy(f.Y_prev, f.U);
+  sim.advance_steps(1);
+}
+
+// The flux parameters of sim's run at its time, with walls.
+FluxParams flux_params(const Simulation& sim) {
+  const SimConfig& cfg = sim.config();
+  return FluxParams{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
+                    true,         sim.plate().g_eff(sim.time())};
+}
+
 class RowKernels : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RowKernels, MatchTheCellByCellKernelsByteForByte) {
   const Case c = GetParam();
   Simulation sim(layer(c));
-  sim.advance_steps(40);  // the layer has fallen onto the plate and been kicked: every gradient is nonzero
+  develop_three_states(sim);
   const Fields& f = sim.fields();
   const Grid& gr = f.grid;
-  // Three different states for Y_{j-1} (U), Y_0 (U0) and Y_{j-2} (Y_prev).
-  copy(f.U0, f.U);
-  sim.advance_steps(1);
-  copy(f.Y_prev, f.U);
-  sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
-               true,         sim.plate().g_eff(sim.time())};
+  FluxParams p = flux_params(sim);
   const bool dufour = Granular(cfg.granular).has_density_heat_flux();
 
   for (const bool add : {true, false}) {
@@ -296,16 +308,11 @@ void expect_same_interior(const Array4& a, const Array4& b, const Grid& gr, cons
 TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
   const Case c = GetParam();
   Simulation sim(layer(c));
-  sim.advance_steps(40);
+  develop_three_states(sim);
   const Fields& f = sim.fields();
   const Grid& gr = f.grid;
-  copy(f.U0, f.U);
-  sim.advance_steps(1);
-  copy(f.Y_prev, f.U);
-  sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
-               true,         sim.plate().g_eff(sim.time())};
+  FluxParams p = flux_params(sim);
   p.add_to_inviscid = false;
   const int k0 = gr.gz + gr.nz / 2, j0 = gr.gy, i0 = gr.gx;
   for (const Array4& Y : {f.U, f.U0}) {
@@ -392,8 +399,7 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
   copy(f.U0, f.U);
   sim.advance_steps(1);
   const SimConfig& cfg = sim.config();
-  FluxParams p{cfg.granular, cfg.numerics.limiter,         cfg.numerics.riemann, WallRules::of(cfg.walls, true),
-               true,         sim.plate().g_eff(sim.time())};
+  const FluxParams p = flux_params(sim);
   for (int d = 0; d < 3; ++d)
     if (gr.active(d)) {
       inviscid_flux(f, d, p);
