@@ -207,6 +207,19 @@ void BM_LayerDiagnostics(benchmark::State& st) {
 }
 BENCHMARK(BM_LayerDiagnostics)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+// The same with the last call's answers as guesses (diagnostics/percentile_guess.hpp), as a run's
+// steps search: the state does not change here, so every search after the first finds its answer
+// at the guess's centre (a run's steps miss by as much as the statistics move).
+void BM_LayerDiagnosticsGuessed(benchmark::State& st) {
+  Simulation& s = state();
+  StepDiagnostics d;
+  LayerGuesses guesses;
+  for (auto _ : st) layer_diagnostics(s.fields(), s.config().granular, 0.01, d, Communicator(), true, &guesses);
+  report(st, s.grid().cells(), 8.0 * 6);
+  st.counters["guess_hits"] = guesses.tried > 0 ? double(guesses.hits) / double(guesses.tried) : 0.0;
+}
+BENCHMARK(BM_LayerDiagnosticsGuessed)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 // One quantity alone (the 1%-mass Mach number), for comparison.
 void BM_MassFractionMach(benchmark::State& st) {
   Simulation& s = state();

@@ -8,7 +8,8 @@
 //
 // BM_Step/<grid>: exactly --steps whole RK2 steps (both stages, transport, boundaries, dt, the
 // diagnostics a run computes), after --warmup untimed ones; counter `cells` is cell-updates/s and
-// `s_<group>` the seconds per step of each group of the kernel table that `granhydro run` prints.
+// `s_<group>` the seconds per step of each group of the kernel table that `granhydro run` prints,
+// `guess_hits` the share of the layer statistics' searches that found the answer near the last one.
 // BM_<kernel>/<grid> (with --kernels=1): one kernel per iteration, counters `cells` (cells/s) and
 // `bytes` (the minimum traffic, as in bench_kernels.cpp) for its fraction of the copy bandwidth.
 #include <benchmark/benchmark.h>
@@ -86,6 +87,10 @@ void register_grid(GridCase* gc, long steps, bool kernels) {
                                  report(st, s.grid().cells(), 0.0);
                                  // RKL2 stages a step (both half steps; 0 when explicit)
                                  st.counters["stages"] = benchmark::Counter(stages / double(st.iterations()));
+                                 // the layer statistics' searches that found the answer where the last one was
+                                 const auto& guesses = s.layer_guesses();
+                                 st.counters["guess_hits"] = benchmark::Counter(
+                                     guesses.tried > 0 ? double(guesses.hits) / double(guesses.tried) : 0.0);
                                  for (const auto& kv : s.kernel_times().seconds())
                                    st.counters["s_" + kv.first] =
                                        benchmark::Counter(kv.second / double(st.iterations()));

@@ -327,7 +327,8 @@ StepLimits Simulation::limits_over_ranks(StepLimits l) const {
 const StepDiagnostics& Simulation::state_diagnostics() {
   if (diag_.state_step != step_) {
     KernelTimes::Scope s(times_, "layer_diagnostics");
-    layer_diagnostics(fields_, cfg_.granular, cfg_.output.mass_fraction, diag_, comm_, !cfg_.grid.periodic_z);
+    layer_diagnostics(fields_, cfg_.granular, cfg_.output.mass_fraction, diag_, comm_, !cfg_.grid.periodic_z,
+                      &layer_guesses_);
     diag_.state_step = step_;
   }
   return diag_;

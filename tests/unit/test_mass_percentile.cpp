@@ -2,8 +2,9 @@
 // every cell on the host, bit for bit, on every execution space built (the default one and
 // Serial): random values and masses on small and large boxes (so the gather runs alone, after one
 // histogram level and after several), ties, a value repeated across the bracket, all the mass in
-// one cell, cells without mass, fractions 0 and 1, no mass at all; and BD11's layer statistics
-// (diagnostics/layer_diagnostics.hpp) against their host definitions.
+// one cell, cells without mass, fractions 0 and 1, no mass at all; the same with guesses from a
+// last search, good and bad; and BD11's layer statistics (diagnostics/layer_diagnostics.hpp)
+// against their host definitions.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -216,6 +217,89 @@ TYPED_TEST(MassPercentile, OneCellAllTheMassZeroMassCellsAndNoMass) {
   }
 }
 
+// With guesses (diagnostics/percentile_guess.hpp) the answer is the host sort's still, whatever the
+// guess: centred on the answer, narrow or holding more cells than a gather takes, missing above or
+// below, of width 0 on a tie, and over a run of fields that drift, as a run's steps do; a guess
+// that holds the answer and few cells takes the search to two passes.
+template <class Space>
+MassPercentiles<2, 1> guessed_percentiles(const Case& c, double fraction, PercentileGuesses<2>& g) {
+  const ViewValues<Space> e{to_device<Space>(c.a, "a"), to_device<Space>(c.b, "b"), to_device<Space>(c.m, "m"), c.nx};
+  return mass_fraction_maxima<Space>(e, Box{0, 0, 0, c.nx, 1, c.nz}, fraction, Communicator(), &g);
+}
+
+TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
+  using Space = TypeParam;
+  const Case c = random_case(400, 500, 11);  // 2e5 cells: two histogram levels without a guess
+  for (const double f : {1e-3, 0.01, 0.5}) {
+    const double a = host_percentile(c.a, c.m, f), b = host_percentile(c.b, c.m, f);
+    const auto plain = device_percentiles<Space>(c, f);
+    // (centre offset, half width) for a and b, in units of the uniform a's spacing of 1e-4
+    // between neighbouring values (2e5 values over [0, 20]): a hit with few cells, a hit with too
+    // many for a gather, misses above and below, and a zero width off every value
+    const double tries[][2] = {{0, 5}, {3, 4}, {0, 1e4}, {-50, 10}, {50, 10}, {0.3, 0}};
+    for (const auto& t : tries) {
+      PercentileGuesses<2> g;
+      g.centre[0] = a + t[0] * 1e-4;
+      g.half_width[0] = t[1] * 1e-4;
+      g.centre[1] = b * (1 + t[0] * 1e-4);
+      g.half_width[1] = b * t[1] * 1e-4;
+      const auto r = guessed_percentiles<Space>(c, f, g);
+      EXPECT_EQ(r.value[0], a) << "fraction " << f << ", guess " << t[0] << " +- " << t[1];
+      EXPECT_EQ(r.value[1], b) << "fraction " << f << ", guess " << t[0] << " +- " << t[1];
+      EXPECT_EQ(g.tried, 2);
+      const bool inside = std::fabs(t[0]) <= t[1];
+      if (inside && t[1] <= 5) {
+        EXPECT_EQ(g.hits, 2) << "the answer lies inside both guesses";
+        EXPECT_EQ(r.passes, 2) << "range and gather";
+      }
+      if (!inside) {
+        EXPECT_EQ(g.hits, 0);
+        EXPECT_EQ(r.passes, plain.passes) << "a miss searches as without a guess";
+      }
+      if (t[1] >= 1e4) {
+        EXPECT_GT(r.passes, 2) << "too many cells to gather: refined";
+      }
+      EXPECT_EQ(g.answer[0], a);
+      EXPECT_GE(g.half_width[0], 0.0) << "the next guess";
+    }
+  }
+  // a tie across the answer, guessed with width 0: answered by the range pass and no gather
+  Case tie = random_case(200, 200, 7);
+  for (size_t i = 0; i < tie.a.size(); ++i) {
+    tie.m[i] = 1.0;
+    tie.a[i] = i < 200 ? 1.0 + 1e-3 * double(i) : (i < 5200 ? 0.5 : 0.4 * double(i) / double(tie.a.size()));
+  }
+  PercentileGuesses<2> g;
+  g.centre[0] = 0.5;
+  g.half_width[0] = 0.0;
+  const auto r = guessed_percentiles<Space>(tie, 0.01, g);
+  EXPECT_EQ(r.value[0], 0.5);
+  EXPECT_EQ(r.value[1], host_percentile(tie.b, tie.m, 0.01));
+  EXPECT_EQ(g.hits, 1);
+  // Fields that drift by a steady step, each searched with the last one's guess: every answer is
+  // the host sort's, once the change is known (the third search on) every guess holds it, and the
+  // searches take two passes but where a guess held too many cells (the heavy tail's, once).
+  PercentileGuesses<2> run;
+  Case d = random_case(168, 160, 21);
+  int refined = 0;
+  for (int step = 0; step < 12; ++step) {
+    for (size_t i = 0; i < d.a.size(); ++i) {
+      d.a[i] += 0.01;
+      d.b[i] *= 1.001;
+    }
+    const long hits = run.hits;
+    const auto q = guessed_percentiles<Space>(d, 0.01, run);
+    EXPECT_EQ(q.value[0], host_percentile(d.a, d.m, 0.01)) << "step " << step;
+    EXPECT_EQ(q.value[1], host_percentile(d.b, d.m, 0.01)) << "step " << step;
+    if (step >= 2) {
+      EXPECT_EQ(run.hits - hits, 2) << "step " << step;
+      EXPECT_LE(q.passes, 3) << "step " << step;
+      refined += q.passes - 2;
+    }
+  }
+  EXPECT_LE(refined, 1) << "a guess too wide is not tried again";
+}
+
 // The solver's own statistics, on a random state of a walled quasi-2D box: the three 1%-mass maxima
 // equal the host sort of the same per-cell functions, the means their sums, on each space.
 TYPED_TEST(MassPercentile, LayerStatisticsEqualTheirHostDefinitions) {
@@ -254,9 +338,10 @@ TYPED_TEST(MassPercentile, LayerStatisticsEqualTheirHostDefinitions) {
         layer_ux += std::fabs(W(PVX, k, 0, i));
       }
     }
-  for (const double fr : {0.01, 0.2}) {
+  LayerGuesses guesses;  // the second and third searches start from the one before's answers
+  for (const double fr : {0.01, 0.2, 0.01}) {
     StepDiagnostics d;
-    layer_diagnostics<Space>(f, c.granular, fr, d);
+    layer_diagnostics<Space>(f, c.granular, fr, d, Communicator(), true, &guesses);
     EXPECT_DOUBLE_EQ(d.ma_1pct, host_percentile(ma, n, fr));
     EXPECT_DOUBLE_EQ(d.dpdz_1pct, host_percentile(dpdz, n, fr));
     EXPECT_DOUBLE_EQ(d.dpdx_1pct, host_percentile(dpdx, n, fr));

@@ -64,9 +64,11 @@ struct MachAboveMass {
 // ghosts filled; `fraction` is the percentile's share of the mass (BD11: 0.01). Space: the
 // execution space (the solver's; tests run the others built too).
 // comm: the ranks of a decomposed run, over which the statistics are taken (default: this one).
+// guesses: the last call's answers, tried first and updated (a run keeps one between its steps).
+using LayerGuesses = PercentileGuesses<LayerStatistics::kQuantities>;
 template <class Space = ExecSpace>
 void layer_diagnostics(const Fields& f, const Granular& g, double fraction, StepDiagnostics& d,
-                       const Communicator& comm = Communicator(), bool plate = true) {
+                       const Communicator& comm = Communicator(), bool plate = true, LayerGuesses* guesses = nullptr) {
   const Grid& gr = f.grid;
   const LayerStatistics s{f.W,
                           gr.active(0) ? 1.0 / gr.dx : 0.0,
@@ -74,7 +76,7 @@ void layer_diagnostics(const Fields& f, const Granular& g, double fraction, Step
                           gr.dz,
                           (0.5 - gr.gz) * gr.dz,
                           g.number_density(kLayerNu)};
-  const auto r = mass_fraction_maxima<Space>(s, gr.interior(), fraction, comm);
+  const auto r = mass_fraction_maxima<Space>(s, gr.interior(), fraction, comm, guesses);
   d.ma_1pct = r.value[0];
   d.dpdz_1pct = r.value[1];
   d.dpdx_1pct = r.value[2];

@@ -13,17 +13,24 @@
 // the device, and the answer is one cell's own value, as a host sort of every cell would give
 // (the mass sums are in double; their order differs from a sort's only by round-off).
 //
+// With guesses from the last search (diagnostics/percentile_guess.hpp), the first reduction also
+// takes, for each quantity, the mass above a narrow bracket around its last answer and the mass and
+// cells inside it: when the answer lies inside, that bracket is the first level's (gathered at once
+// when it holds few cells), so a search that took 3-4 passes takes 2.
+//
 // Templated on the execution space so that a test runs the same code on every backend built.
 // The histogram is an array reduction of 4 x 64 doubles per quantity (6 KB for three): cheap on
 // host backends, where each thread keeps its own; on a GPU (not yet measured) Kokkos shrinks the
 // blocks to fit it in shared memory, and per-team histograms would be the remedy if it shows.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
 
 #include "granhydro/compat.hpp"
+#include "granhydro/diagnostics/percentile_guess.hpp"
 #include "granhydro/mesh/grid.hpp"
 #include "granhydro/mesh/loops.hpp"
 #include "granhydro/parallel/communicator.hpp"
@@ -37,6 +44,10 @@ constexpr int kBins = 64;
 // cells) one histogram level gets there in four steps of five, two in the rest; cells spread
 // evenly need two levels up to 64^2 x 512 = 2e6 cells.
 constexpr long kGatherCells = 512;
+// A guess's bracket (diagnostics/percentile_guess.hpp) is gathered up to this many cells: sorting
+// 4096 pairs on the host costs less than the histogram level and the gather it saves, and a
+// guess aims at a quarter of it.
+constexpr long kGuessGatherCells = 4096;
 // Every level leaves out at least the bracket's smallest or largest value, so refinement ends;
 // this only bounds the passes for pathological data (the finish then gathers the whole bracket).
 constexpr int kMaxLevels = 40;
@@ -91,11 +102,15 @@ void reduce_cells(const char* name, const Box& box, const Pass& pass, unsigned c
   reduce_each_cell<Space>(name, box, CellPass<Pass>{count, pass}, result);
 }
 
-// The first pass: [mass, cells, lo[NQ], hi[NQ], sums[NS]].
+// The first pass: [mass, cells, lo[NQ], hi[NQ], sums[NS], then per quantity n at G + 3n: the mass
+// above its guess's bracket [glo, ghi], the mass and the cells inside it] (G = 2 + 2 NQ + NS; the
+// last 3 NQ slots stay 0 for a quantity without a guess).
 template <class Eval>
 struct RangePass {
-  static constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, kCount = 2 + 2 * NQ + NS;
+  static constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, G = 2 + 2 * NQ + NS, kCount = G + 3 * NQ;
   Eval eval;
+  double glo[NQ], ghi[NQ];
+  bool guessed[NQ];
   KOKKOS_INLINE_FUNCTION void add(int k, int j, int i, double m, const double* q, double* v) const {
     eval.sums(k, j, i, v + 2 + 2 * NQ);
     if (!(m > 0)) return;
@@ -104,6 +119,11 @@ struct RangePass {
     for (int n = 0; n < NQ; ++n) {
       if (q[n] < v[2 + n]) v[2 + n] = q[n];
       if (q[n] > v[2 + NQ + n]) v[2 + NQ + n] = q[n];
+      if (!guessed[n]) continue;
+      const bool above = q[n] > ghi[n], inside = q[n] >= glo[n] && q[n] <= ghi[n];
+      v[G + 3 * n] += above ? m : 0.0;
+      v[G + 3 * n + 1] += inside ? m : 0.0;
+      v[G + 3 * n + 2] += inside ? 1.0 : 0.0;
     }
   }
   KOKKOS_INLINE_FUNCTION void init(double* v) const {
@@ -124,6 +144,11 @@ struct RangePass {
     for (int s = 2 + 2 * NQ; s < kCount; ++s) dst[s] += src[s];
   }
 };
+
+// A guess's bracket counts as holding the answer only with this relative margin on the mass either
+// side of the wanted one, so that no sum's round-off (the range pass adds in another order than the
+// histograms or the final walk) decides: inside the margin the search starts from the range.
+constexpr double kGuessMargin = 1e-12;
 
 // A histogram pass: per active quantity n and bin b, at n * 4B: mass[B], cells[B], min[B], max[B].
 template <class Eval>
@@ -266,6 +291,35 @@ inline double walk_sorted(std::vector<std::pair<double, double>>& cells, double 
 // A decomposed run's reductions over every rank (parallel/communicator.hpp): each pass's result
 // is combined slot by slot as its join does (sums, minima, maxima), so every rank refines the
 // same bracket, and the cells of the final bracket are gathered from every rank. One rank: none.
+// The next search's guess for quantity n: centred where the answer goes if it changes as much as
+// it last did, and about as wide as kGuessCells cells of the bracket it ended in, or twice the miss
+// of this guess's centre if that is more. Taken at once from the guess (no level): the same width,
+// scaled by the cells it held, and kept below a width that held too many (cells are far from evenly
+// spread: a heavy tail's bracket widened twice can reach its bulk); from the guess but refined (too
+// many cells): half as wide; otherwise
+// (no guess, or the answer outside it): the bracket it ended in, and at least twice as wide as the
+// guess it missed.
+constexpr double kGuessCells = percentile::kGuessGatherCells / 4;
+template <int NQ>
+void guess_next(PercentileGuesses<NQ>& g, int n, const Bracket& end, bool guessed, bool hit, int levels) {
+  const double old = guessed ? g.half_width[n] : 0.0, a = end.answer;
+  const double miss = guessed ? std::fabs(a - g.centre[n]) : 0.0;
+  double w;
+  if (hit && levels == 0) {
+    w = std::min(old * std::clamp(kGuessCells / std::max(end.cells, 1.0), 0.5, 2.0), 0.7 * g.too_wide[n]);
+  } else if (hit) {
+    g.too_wide[n] = std::min(g.too_wide[n], old);
+    w = 0.5 * old;
+  } else {
+    g.too_wide[n] = 1e308;
+    w = std::max(0.5 * (end.hi - end.lo), 2.0 * old);
+  }
+  w = std::max(w, 2.0 * miss);
+  g.centre[n] = guessed ? a + (a - g.answer[n]) : a;
+  g.answer[n] = a;
+  g.half_width[n] = w >= 0 && w < kInf && std::isfinite(g.centre[n]) ? w : -1.0;
+}
+
 template <int NQ>
 void combine_range(const Communicator& comm, std::vector<double>& r) {
   comm.sum(r.data(), 2);
@@ -286,15 +340,23 @@ void combine_histograms(const Communicator& comm, std::vector<double>& h) {
 
 }  // namespace percentile_detail
 
+// guesses: the last search's answers, to try first, and updated with this search's (nullptr: none).
 template <class Space, class Eval>
 MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval& eval, const Box& box, double fraction,
-                                                                     const Communicator& comm = Communicator()) {
+                                                                     const Communicator& comm = Communicator(),
+                                                                     PercentileGuesses<Eval::kQuantities>* guesses = nullptr) {
   using namespace percentile_detail;
   constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, B = percentile::kBins;
   MassPercentiles<NQ, NS> out;
 
+  RangePass<Eval> range{eval, {}, {}, {}};
+  for (int n = 0; n < NQ; ++n) {
+    range.guessed[n] = guesses != nullptr && guesses->half_width[n] >= 0;
+    range.glo[n] = range.guessed[n] ? guesses->centre[n] - guesses->half_width[n] : 0.0;
+    range.ghi[n] = range.guessed[n] ? guesses->centre[n] + guesses->half_width[n] : 0.0;
+  }
   std::vector<double> r;
-  reduce_cells<Space>("percentile_range", box, RangePass<Eval>{eval}, RangePass<Eval>::kCount, r);
+  reduce_cells<Space>("percentile_range", box, range, RangePass<Eval>::kCount, r);
   if (comm.size() > 1) combine_range<NQ>(comm, r);
   out.passes = 1;
   out.mass = r[0];
@@ -303,6 +365,7 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
   const double want = fraction * out.mass;
 
   Bracket br[NQ];
+  bool hit[NQ] = {};
   for (int n = 0; n < NQ; ++n) {
     Bracket& b = br[n];
     b.lo = r[2 + n];
@@ -319,9 +382,25 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
       b.answer = b.lo;
     } else {
       b.settle(percentile::kGatherCells);
+      const double* g = r.data() + RangePass<Eval>::G + 3 * n;  // above, inside, cells inside
+      if (b.stage == Bracket::refine && range.guessed[n]) {
+        ++guesses->tried;
+        // The answer is inside [glo, ghi] when the mass above it falls short of want and the mass
+        // with it reaches want: that bracket is the first level's.
+        hit[n] = g[0] < want * (1 - kGuessMargin) && g[0] + g[1] >= want * (1 + kGuessMargin);
+        if (hit[n]) {
+          ++guesses->hits;
+          b.lo = range.glo[n];
+          b.hi = range.ghi[n];
+          b.above = g[0];
+          b.cells = g[2];
+          b.settle(percentile::kGuessGatherCells);
+        }
+      }
     }
   }
 
+  int levels[NQ] = {};  // the histogram levels each quantity took
   auto any = [&](Bracket::Stage s) {
     for (const Bracket& b : br)
       if (b.stage == s) return true;
@@ -341,6 +420,7 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
     ++out.passes;
     for (int n = 0; n < NQ; ++n) {
       if (!pass.active[n]) continue;
+      ++levels[n];
       choose_bin(br[n], h.data() + n * 4 * B, want);
       br[n].settle(percentile::kGatherCells);
     }
@@ -385,6 +465,8 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval&
     }
   }
   for (int n = 0; n < NQ; ++n) out.value[n] = br[n].answer;
+  if (guesses != nullptr && out.mass > 0 && fraction > 0 && fraction < 1)
+    for (int n = 0; n < NQ; ++n) guess_next(*guesses, n, br[n], range.guessed[n], hit[n], levels[n]);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "granhydro/boundary/ghost_cells.hpp"
 #include "granhydro/boundary/plate.hpp"
 #include "granhydro/config/run_config.hpp"
+#include "granhydro/diagnostics/percentile_guess.hpp"
 #include "granhydro/diagnostics/step_bound.hpp"
 #include "granhydro/diagnostics/step_diagnostics.hpp"
 #include "granhydro/diagnostics/totals.hpp"
@@ -72,6 +73,8 @@ class Simulation {
   // The same with the layer statistics of the current state, computed now if the steps have not
   // (the initial state, a run without per-step diagnostics).
   const StepDiagnostics& state_diagnostics();
+  // How often the layer statistics' search found its answer where the last one was (the counts).
+  const PercentileGuesses<3>& layer_guesses() const { return layer_guesses_; }
   const StepInfo& last_step() const { return info_; }
   bool split() const { return split_; }  // RKL2 super-time-stepping of the parabolic part
   // Evaluate the layer statistics (1%-mass Ma, |dp/dz|, |dp/dx|, mean |u_x|, z_cm) after every
@@ -158,6 +161,8 @@ class Simulation {
   Counters counters_;
   StepLimits limits_;
   StepDiagnostics diag_;
+  // The layer statistics' last answers, tried first at the next step (diagnostics/percentile_guess.hpp).
+  PercentileGuesses<3> layer_guesses_;
   bool per_step_diagnostics_ = false;
   bool split_ = false;
   bool fused_stage_ = false;  // RKL2 stages by the fused kernel (numerics.rkl2_kernel)
