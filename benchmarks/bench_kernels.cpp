@@ -197,6 +197,14 @@ void BM_StepLimits(benchmark::State& st) {
 }
 BENCHMARK(BM_StepLimits)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+// The split step's limits (the default RKL2 path, twice a step): the transport limits from the faces.
+void BM_StepLimitsSplit(benchmark::State& st) {
+  Simulation& s = state();
+  for (auto _ : st) benchmark::DoNotOptimize(step_limits(s.fields(), true, true, true));
+  report(st, s.grid().cells(), 8.0 * 8);
+}
+BENCHMARK(BM_StepLimitsSplit)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 // BD11's per-step layer statistics (three exact 1%-mass maxima, the |u_x| means, z_cm): the
 // passes of diagnostics/mass_percentile.hpp; counter `passes` is how many reductions over the cells.
 void BM_LayerDiagnostics(benchmark::State& st) {
