@@ -145,7 +145,10 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
         split_stage(j);
       }
       rkl2_rotate(fields_);
-      begin_ghosts(t);  // the next stage lands them
+      // The next stage lands them. The second half step's last stage is followed by the cooling,
+      // which reads each cell's own W, and then by step()'s primitives, which fill every ghost
+      // afresh: its fill would go unread.
+      if (first_half || j < s) begin_ghosts(t);
     }
   }
   {
