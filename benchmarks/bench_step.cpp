@@ -75,27 +75,27 @@ FluxParams flux_params(const Simulation& s) {
 
 void register_grid(GridCase* gc, long steps, bool kernels) {
   const std::string& g = gc->name;
-  benchmark::RegisterBenchmark(("BM_Step/" + g).c_str(),
-                               [gc](benchmark::State& st) {
-                                 Simulation& s = gc->get();
-                                 s.kernel_times().clear();
-                                 double stages = 0;
-                                 for (auto _ : st) {
-                                   s.step();
-                                   stages += s.last_step().sts_stages;
-                                 }
-                                 report(st, s.grid().cells(), 0.0);
-                                 // RKL2 stages a step (both half steps; 0 when explicit)
-                                 st.counters["stages"] = benchmark::Counter(stages / double(st.iterations()));
-                                 // the layer statistics' searches that found the answer where the last one was
-                                 const auto& guesses = s.layer_guesses();
-                                 st.counters["guess_hits"] = benchmark::Counter(
-                                     guesses.tried > 0 ? double(guesses.hits) / double(guesses.tried) : 0.0);
-                                 for (const auto& kv : s.kernel_times().seconds())
-                                   st.counters["s_" + kv.first] =
-                                       benchmark::Counter(kv.second / double(st.iterations()));
-                                 st.SetLabel(std::to_string(s.grid().cells()) + " cells");
-                               })
+  benchmark::RegisterBenchmark(
+      ("BM_Step/" + g).c_str(),
+      [gc](benchmark::State& st) {
+        Simulation& s = gc->get();
+        s.kernel_times().clear();
+        double stages = 0;
+        for (auto _ : st) {
+          s.step();
+          stages += s.last_step().sts_stages;
+        }
+        report(st, s.grid().cells(), 0.0);
+        // RKL2 stages a step (both half steps; 0 when explicit)
+        st.counters["stages"] = benchmark::Counter(stages / double(st.iterations()));
+        // the layer statistics' searches that found the answer where the last one was
+        const auto& guesses = s.layer_guesses();
+        st.counters["guess_hits"] =
+            benchmark::Counter(guesses.tried > 0 ? double(guesses.hits) / double(guesses.tried) : 0.0);
+        for (const auto& kv : s.kernel_times().seconds())
+          st.counters["s_" + kv.first] = benchmark::Counter(kv.second / double(st.iterations()));
+        st.SetLabel(std::to_string(s.grid().cells()) + " cells");
+      })
       ->Iterations(steps)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);

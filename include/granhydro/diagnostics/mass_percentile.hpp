@@ -342,9 +342,9 @@ void combine_histograms(const Communicator& comm, std::vector<double>& h) {
 
 // guesses: the last search's answers, to try first, and updated with this search's (nullptr: none).
 template <class Space, class Eval>
-MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(const Eval& eval, const Box& box, double fraction,
-                                                                     const Communicator& comm = Communicator(),
-                                                                     PercentileGuesses<Eval::kQuantities>* guesses = nullptr) {
+MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(
+    const Eval& eval, const Box& box, double fraction, const Communicator& comm = Communicator(),
+    PercentileGuesses<Eval::kQuantities>* guesses = nullptr) {
   using namespace percentile_detail;
   constexpr int NQ = Eval::kQuantities, NS = Eval::kSums, B = percentile::kBins;
   MassPercentiles<NQ, NS> out;
