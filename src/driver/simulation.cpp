@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <type_traits>
 
 #include "granhydro/diagnostics/layer_diagnostics.hpp"
 #include "granhydro/numerics/flux.hpp"
@@ -323,6 +324,8 @@ StepLimits Simulation::limits_over_ranks(StepLimits l) const {
   }
   return l;
 }
+
+static_assert(std::is_same_v<LayerGuesses, PercentileGuesses<3>>, "Simulation::layer_guesses_ is the layer's");
 
 const StepDiagnostics& Simulation::state_diagnostics() {
   if (diag_.state_step != step_) {

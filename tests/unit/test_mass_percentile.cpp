@@ -263,6 +263,29 @@ TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
       EXPECT_GE(g.half_width[0], 0.0) << "the next guess";
     }
   }
+  // A guess whose bracket, far wider below than the answer is above its top, holds more cells than
+  // a gather takes, and a heavy cell just above its top: that cell's mass is in the mass above the
+  // bracket, and the histogram must not bin it again (q - lo <= hi - lo rounds true for it).
+  {
+    Case top = random_case(400, 500, 12);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-3.0, 1.0);
+    for (size_t i = 0; i < top.a.size(); ++i) {
+      top.a[i] = u(rng);
+      top.m[i] = 1.0;
+    }
+    PercentileGuesses<2> g;
+    g.centre[0] = -1.0;
+    g.half_width[0] = 1.999;
+    const double ghi = g.centre[0] + g.half_width[0], glo = g.centre[0] - g.half_width[0];
+    top.a[0] = std::nextafter(ghi, 2.0);
+    top.m[0] = 0.004 * double(top.a.size());
+    ASSERT_EQ(top.a[0] - glo, ghi - glo) << "the case needs the rounding it guards against";
+    const auto r = guessed_percentiles<Space>(top, 0.01, g);
+    EXPECT_EQ(g.hits, 1);
+    EXPECT_GT(r.passes, 2) << "refined from the guess";
+    EXPECT_EQ(r.value[0], host_percentile(top.a, top.m, 0.01));
+  }
   // a tie across the answer, guessed with width 0: answered by the range pass and no gather
   Case tie = random_case(200, 200, 7);
   for (size_t i = 0; i < tie.a.size(); ++i) {

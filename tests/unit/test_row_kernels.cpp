@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -422,15 +423,33 @@ TEST_P(RowKernels, UpdateLimitsAndCoolingMatchTheCellByCellKernelsByteForByte) {
           EXPECT_GT(a, 0.0) << at << ": the case must refuse some cells";
         }
       }
-  for (const bool transport : {false, true})
-    for (const bool split : {false, true}) {
-      const StepLimits a = step_limits(f, transport, true, split);
-      const StepLimits b = reference_limits(f, transport, true, split);
-      const double x[] = {a.acoustic, a.viscous, a.thermal, a.cooling, a.rate[0], a.rate[1], a.rate[2], a.positivity};
-      const double y[] = {b.acoustic, b.viscous, b.thermal, b.cooling, b.rate[0], b.rate[1], b.rate[2], b.positivity};
-      for (int q = 0; q < 8; ++q)
-        EXPECT_TRUE(same_bytes(x[q], y[q])) << "limit " << q << ": " << x[q] << " against " << y[q];
-    }
+  // The limits, and on one thread the same with NaNs in the sound speed and viscosity of a middle
+  // cell and of the last one: a minimum's NaN depends on the order the cells are folded in (dmin
+  // keeps the later operand when either is NaN: the last cell's NaN survives a fold in the cells'
+  // order only), so the rows must fold in that order. On several threads the result depends on
+  // how the cells are split between them, which differs between rows and flat cells.
+  const Fields nan_state = twin(f);
+  {
+    auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nan_state.W);
+    const int middle[3] = {gr.gz + gr.nz / 2, gr.gy + gr.ny / 2, gr.gx + gr.nx / 3};
+    const int last[3] = {gr.gz + gr.nz - 1, gr.gy + gr.ny - 1, gr.gx + gr.nx - 1};
+    for (const int* at : {middle, last})
+      for (const int v : {int(PC), int(PMU)}) W(v, at[0], at[1], at[2]) = std::numeric_limits<double>::quiet_NaN();
+    Kokkos::deep_copy(nan_state.W, W);
+  }
+  std::vector<const Fields*> states{&f};
+  if (ExecSpace().concurrency() == 1) states.push_back(&nan_state);
+  for (const Fields* state : states)
+    for (const bool transport : {false, true})
+      for (const bool split : {false, true}) {
+        const StepLimits a = step_limits(*state, transport, true, split);
+        const StepLimits b = reference_limits(*state, transport, true, split);
+        const double x[] = {a.acoustic, a.viscous, a.thermal, a.cooling, a.rate[0], a.rate[1], a.rate[2], a.positivity};
+        const double y[] = {b.acoustic, b.viscous, b.thermal, b.cooling, b.rate[0], b.rate[1], b.rate[2], b.positivity};
+        const char* which = state == &f ? "" : " (a NaN cell)";
+        for (int q = 0; q < 8; ++q)
+          EXPECT_TRUE(same_bytes(x[q], y[q])) << "limit " << q << which << ": " << x[q] << " against " << y[q];
+      }
   // A step's cooling, and one so long that cold cells reach the floor.
   for (const double tau : {0.5 * sim.last_dt(), 1e4}) {
     const Fields g = twin(f);

@@ -47,7 +47,7 @@ constexpr long kGatherCells = 512;
 // A guess's bracket (diagnostics/percentile_guess.hpp) is gathered up to this many cells: sorting
 // 4096 pairs on the host costs less than the histogram level and the gather it saves, and a
 // guess aims at a quarter of it.
-constexpr long kGuessGatherCells = 4096;
+constexpr long kGuessGatherCells = PercentileGuesses<1>::kGatherCells;
 // Every level leaves out at least the bracket's smallest or largest value, so refinement ends;
 // this only bounds the passes for pathological data (the finish then gathers the whole bracket).
 constexpr int kMaxLevels = 40;
@@ -145,24 +145,30 @@ struct RangePass {
   }
 };
 
-// A guess's bracket counts as holding the answer only with this relative margin on the mass either
+// A guess's bracket counts as holding the answer only with a relative margin on the mass either
 // side of the wanted one, so that no sum's round-off (the range pass adds in another order than the
-// histograms or the final walk) decides: inside the margin the search starts from the range.
-constexpr double kGuessMargin = 1e-12;
+// histograms or the final walk) decides: inside the margin the search starts from the range. The
+// margin bounds the error of a sum of `cells` terms (cells x epsilon), with room to spare.
+inline double guess_margin(double cells) {
+  return std::max(1e-12, 4.0 * cells * std::numeric_limits<double>::epsilon());
+}
 
 // A histogram pass: per active quantity n and bin b, at n * 4B: mass[B], cells[B], min[B], max[B].
 template <class Eval>
 struct HistogramPass {
   static constexpr int NQ = Eval::kQuantities, B = percentile::kBins, kPer = 4 * B, kCount = NQ * kPer;
   Eval eval;
-  double lo[NQ], span[NQ];  // the bracket [lo, lo + span] of each quantity
-  double inv_span[NQ];      // B / span, at most the largest double (a span of a few denormals)
+  double lo[NQ], hi[NQ], span[NQ];  // the bracket [lo, hi] of each quantity, span = hi - lo
+  double inv_span[NQ];              // B / span, at most the largest double (a span of a few denormals)
   bool active[NQ];
   KOKKOS_INLINE_FUNCTION void add(int, int, int, double m, const double* q, double* v) const {
     if (!(m > 0)) return;
     for (int n = 0; n < NQ; ++n) {
+      // Membership by the values themselves, as the range pass counts the mass above a bracket and
+      // the gather takes its cells: q - lo <= span can round true for a q just above hi, whose mass
+      // is in the mass above already.
+      if (!active[n] || !(q[n] >= lo[n] && q[n] <= hi[n])) continue;
       const double x = q[n] - lo[n];
-      if (!active[n] || !(x >= 0.0 && x <= span[n])) continue;
       // x B/span is monotone in q, 0 at lo and B (to round-off, so at least B - 1) at the top: the
       // bins are contiguous ranges of values, and the bracket's two ends always fall in different
       // bins (so each level shrinks).
@@ -291,35 +297,6 @@ inline double walk_sorted(std::vector<std::pair<double, double>>& cells, double 
 // A decomposed run's reductions over every rank (parallel/communicator.hpp): each pass's result
 // is combined slot by slot as its join does (sums, minima, maxima), so every rank refines the
 // same bracket, and the cells of the final bracket are gathered from every rank. One rank: none.
-// The next search's guess for quantity n: centred where the answer goes if it changes as much as
-// it last did, and about as wide as kGuessCells cells of the bracket it ended in, or twice the miss
-// of this guess's centre if that is more. Taken at once from the guess (no level): the same width,
-// scaled by the cells it held, and kept below a width that held too many (cells are far from evenly
-// spread: a heavy tail's bracket widened twice can reach its bulk); from the guess but refined (too
-// many cells): half as wide; otherwise
-// (no guess, or the answer outside it): the bracket it ended in, and at least twice as wide as the
-// guess it missed.
-constexpr double kGuessCells = percentile::kGuessGatherCells / 4;
-template <int NQ>
-void guess_next(PercentileGuesses<NQ>& g, int n, const Bracket& end, bool guessed, bool hit, int levels) {
-  const double old = guessed ? g.half_width[n] : 0.0, a = end.answer;
-  const double miss = guessed ? std::fabs(a - g.centre[n]) : 0.0;
-  double w;
-  if (hit && levels == 0) {
-    w = std::min(old * std::clamp(kGuessCells / std::max(end.cells, 1.0), 0.5, 2.0), 0.7 * g.too_wide[n]);
-  } else if (hit) {
-    g.too_wide[n] = std::min(g.too_wide[n], old);
-    w = 0.5 * old;
-  } else {
-    g.too_wide[n] = 1e308;
-    w = std::max(0.5 * (end.hi - end.lo), 2.0 * old);
-  }
-  w = std::max(w, 2.0 * miss);
-  g.centre[n] = guessed ? a + (a - g.answer[n]) : a;
-  g.answer[n] = a;
-  g.half_width[n] = w >= 0 && w < kInf && std::isfinite(g.centre[n]) ? w : -1.0;
-}
-
 template <int NQ>
 void combine_range(const Communicator& comm, std::vector<double>& r) {
   comm.sum(r.data(), 2);
@@ -387,11 +364,12 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(
         ++guesses->tried;
         // The answer is inside [glo, ghi] when the mass above it falls short of want and the mass
         // with it reaches want: that bracket is the first level's.
-        hit[n] = g[0] < want * (1 - kGuessMargin) && g[0] + g[1] >= want * (1 + kGuessMargin);
+        const double margin = guess_margin(out.cells);
+        hit[n] = g[0] < want * (1 - margin) && g[0] + g[1] >= want * (1 + margin);
         if (hit[n]) {
           ++guesses->hits;
-          b.lo = range.glo[n];
-          b.hi = range.ghi[n];
+          b.lo = std::max(range.glo[n], b.lo);  // no wider than the values there are
+          b.hi = std::min(range.ghi[n], b.hi);
           b.above = g[0];
           b.cells = g[2];
           b.settle(percentile::kGuessGatherCells);
@@ -407,10 +385,11 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(
     return false;
   };
   for (int level = 0; level < percentile::kMaxLevels && any(Bracket::refine); ++level) {
-    HistogramPass<Eval> pass{eval, {}, {}, {}, {}};
+    HistogramPass<Eval> pass{eval, {}, {}, {}, {}, {}};
     for (int n = 0; n < NQ; ++n) {
       pass.active[n] = br[n].stage == Bracket::refine;
       pass.lo[n] = br[n].lo;
+      pass.hi[n] = br[n].hi;
       pass.span[n] = br[n].hi - br[n].lo;
       pass.inv_span[n] = std::min(double(B) / pass.span[n], std::numeric_limits<double>::max());
     }
@@ -466,7 +445,8 @@ MassPercentiles<Eval::kQuantities, Eval::kSums> mass_fraction_maxima(
   }
   for (int n = 0; n < NQ; ++n) out.value[n] = br[n].answer;
   if (guesses != nullptr && out.mass > 0 && fraction > 0 && fraction < 1)
-    for (int n = 0; n < NQ; ++n) guess_next(*guesses, n, br[n], range.guessed[n], hit[n], levels[n]);
+    for (int n = 0; n < NQ; ++n)
+      guesses->next(n, br[n].answer, br[n].lo, br[n].hi, br[n].cells, range.guessed[n], hit[n], levels[n]);
   return out;
 }
 
