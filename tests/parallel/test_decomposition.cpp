@@ -89,21 +89,22 @@ struct Layout {
   int rx, ry;
 };
 
-// Every factor pair of the world's ranks that fits the grid; on 4 ranks the 2 x 2 layout alone.
-// That is the one layout fewer ranks cannot give (blocks with diagonal neighbours, whose corner
-// ghosts come through an edge neighbour); 4 x 1 and 1 x 4 add nothing that 3 x 1 and 1 x 3 do
-// not test (a block with two different neighbours along one axis), and cost CI a minute on 4
-// ranks oversubscribed on 2 cores.
+// Every factor pair of the world's ranks that fits the grid, but on 4 ranks the 2 x 2 layout alone
+// where it fits. That is the one layout fewer ranks cannot give (blocks with diagonal neighbours,
+// whose corner ghosts come through an edge neighbour); 4 x 1 and 1 x 4 add nothing that 3 x 1 and
+// 1 x 3 do not test (a block with two different neighbours along one axis), and cost CI a minute
+// on 4 ranks oversubscribed on 2 cores. A quasi-2D grid (ny = 1) keeps its 4 x 1.
 std::vector<Layout> layouts(const Communicator& world, const SimConfig& c) {
   std::vector<Layout> out;
   for (int rx = 1; rx <= world.size(); ++rx) {
     if (world.size() % rx != 0) continue;
-    if (world.size() == 4 && rx != 2) continue;
     try {
       Decomposition::choose(world.size(), world.rank(), c.grid.nx, c.grid.ny, rx, world.size() / rx);
       out.push_back({rx, world.size() / rx});
     } catch (const std::invalid_argument&) {}
   }
+  for (const Layout& l : out)
+    if (world.size() == 4 && l.rx == 2) return {l};
   return out;
 }
 
