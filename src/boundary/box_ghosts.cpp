@@ -13,6 +13,7 @@ struct BoxGhosts {
   int n[3], g[3];  // interior cells and ghost widths, x, y, z
   bool walls;      // z: mirrored at the plate and the ceiling (else periodic)
   WallMirror rule;
+  PrimRange vars;  // the variables filled
 
   // The interior index a ghost index along d stands for (an interior index stands for itself).
   KOKKOS_INLINE_FUNCTION int image(int c, int d) const {
@@ -27,12 +28,12 @@ struct BoxGhosts {
       const bool top = k >= g[2] + n[2];
       const int layer = top ? k - g[2] - n[2] : g[2] - 1 - k;
       const int km = top ? g[2] + n[2] - 1 - layer : g[2] + layer;
-      rule.fill(W, k, j, i, km, js, is, layer, top);
+      rule.fill(W, k, j, i, km, js, is, layer, top, vars);
       return;
     }
     const int ks = image(k, 2);
     if (ks == k && js == j && is == i) return;
-    for (int v = 0; v < kNPrim; ++v) W(v, k, j, i) = W(v, ks, js, is);
+    for (int v = vars.from; v < vars.to; ++v) W(v, k, j, i) = W(v, ks, js, is);
   }
 
   // Host backends: a (k, j) row, as copies of whole source rows (vectorised), then the rule's
@@ -48,8 +49,9 @@ struct BoxGhosts {
     double* const dst = &W(0, k, j, 0);
     const double* const src = &W(0, ks, js, 0);
     const int nx = n[0], gx = g[0];
+    const PrimRange r = vars;
     if (ks == k && js == j) {  // an interior row
-      for (int v = 0; v < kNPrim; ++v)
+      for (int v = r.from; v < r.to; ++v)
         for (int c = 0; c < gx; ++c) {
           dst[v * sv + c] = dst[v * sv + c + nx];
           dst[v * sv + gx + nx + c] = dst[v * sv + gx + c];
@@ -57,7 +59,7 @@ struct BoxGhosts {
       return;
     }
     const int NX = nx + 2 * gx;
-    for (int v = 0; v < kNPrim; ++v) {
+    for (int v = r.from; v < r.to; ++v) {
       double* const d = dst + v * sv;
       const double* const q = src + v * sv;
       GRANHYDRO_IVDEP
@@ -70,22 +72,33 @@ struct BoxGhosts {
     if (!(z_ghost && walls)) return;
     // The wall rule (boundary/wall_mirror.hpp) on the copied row, from the source row.
     const double sign = rule.tangential_sign;
-    GRANHYDRO_IVDEP
-    for (int i = 0; i < NX; ++i) {
+    if (r.has(PVX) && r.has(PVY) && r.has(PVZ) && r.has(PP)) {  // every fill asks for all four
+      GRANHYDRO_IVDEP
+      for (int i = 0; i < NX; ++i) {
+        const int is = image(i, 0);
+        dst[PVZ * sv + i] = -src[PVZ * sv + is];
+        dst[PVX * sv + i] = sign * src[PVX * sv + is];
+        dst[PVY * sv + i] = sign * src[PVY * sv + is];
+        dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
+      }
+      return;
+    }
+    for (int i = 0; i < NX; ++i) {  // any other range: the rule's variables that are in it
       const int is = image(i, 0);
-      dst[PVZ * sv + i] = -src[PVZ * sv + is];
-      dst[PVX * sv + i] = sign * src[PVX * sv + is];
-      dst[PVY * sv + i] = sign * src[PVY * sv + is];
-      dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
+      if (r.has(PVZ)) dst[PVZ * sv + i] = -src[PVZ * sv + is];
+      if (r.has(PVX)) dst[PVX * sv + i] = sign * src[PVX * sv + is];
+      if (r.has(PVY)) dst[PVY * sv + i] = sign * src[PVY * sv + is];
+      if (r.has(PP)) dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
     }
   }
 };
 
 }  // namespace box_ghost_kernels
 
-void fill_box_ghosts(const Array4& W, const Grid& gr, bool periodic_z, const WallConfig& walls, double g_eff) {
+void fill_box_ghosts(const Array4& W, const Grid& gr, bool periodic_z, const WallConfig& walls, double g_eff,
+                     PrimRange r) {
   const box_ghost_kernels::BoxGhosts ghosts{
-      W, {gr.nx, gr.ny, gr.nz}, {gr.gx, gr.gy, gr.gz}, !periodic_z, WallMirror::of(walls, gr, g_eff)};
+      W, {gr.nx, gr.ny, gr.nz}, {gr.gx, gr.gy, gr.gz}, !periodic_z, WallMirror::of(walls, gr, g_eff), r};
   for_each_row("box_ghosts", Box{0, 0, 0, gr.NX(), gr.NY(), gr.NZ()}, ghosts);
 }
 

@@ -55,9 +55,9 @@ void Simulation::fill_ghosts(double t) {
   finish_ghosts();
 }
 
-void Simulation::begin_ghosts(double t) {
+void Simulation::begin_ghosts(double t, PrimRange vars) {
   KernelTimes::Scope s(times_, "boundaries");
-  ghosts_.begin(fields_.W, plate_.gravity(t));
+  ghosts_.begin(fields_.W, plate_.gravity(t), vars);
 }
 
 void Simulation::finish_ghosts() {

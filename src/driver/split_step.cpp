@@ -147,8 +147,14 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
       rkl2_rotate(fields_);
       // The next stage lands them. The second half step's last stage is followed by the cooling,
       // which reads each cell's own W, and then by step()'s primitives, which fill every ghost
-      // afresh: its fill would go unread.
-      if (first_half || j < s) begin_ghosts(t);
+      // afresh: its fill would go unread. Within the half step only the stage's variables
+      // (kParabolicPrims) change or are read through a ghost: n and dufour keep the ghosts of
+      // the fill before the half step (the cooling's, or the primitives' after H), gamma's are
+      // read by no kernel, and the hyperbolic step after the first half reads n's, which are
+      // still right. The fused stage's W after its first stage is the array W_next was, whose
+      // ghosts are from the last half step: that one fill takes every variable.
+      const bool every_prim = fused_stage_ && j == 1;
+      if (first_half || j < s) begin_ghosts(t, every_prim ? PrimRange{} : kParabolicPrims);
     }
   }
   {

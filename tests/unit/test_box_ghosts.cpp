@@ -2,7 +2,8 @@
 // it replaces (PeriodicHalo's wraps in x, y and z, then the wall mirror over every column), on a
 // field of distinct values: every ghost identical, byte for byte, and every interior cell
 // untouched. 3D, quasi-2D, a column and a 2D slab in y; walls (no-slip and free-slip, with gravity)
-// and a box periodic in z. And the wall rules both fills and the flux kernels read (WallRules).
+// and a box periodic in z. A fill of a range of the variables: theirs as the whole fill's, the rest
+// untouched. And the wall rules both fills and the flux kernels read (WallRules).
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 
@@ -63,6 +64,58 @@ TEST_P(BoxGhosts, MatchTheSeparateFillsByteForByte) {
   EXPECT_EQ(touched, 0) << "interior elements written";
   const long all = long(kNPrim) * g.NX() * g.NY() * g.NZ() - long(kNPrim) * g.nx * g.ny * g.nz;
   EXPECT_GT(ghosts, all / 2) << "the ghosts were not written";  // (a wrapped value may equal the stale one)
+}
+
+// A fill of some variables (the RKL2 stages': kParabolicPrims, and ranges that cut the wall rule's
+// variables) writes those variables' ghosts as the fill of every variable does, byte for byte, and
+// leaves every other element as it was: the one-launch fill and the wall mirror alike.
+TEST_P(BoxGhosts, ARangeOfVariablesIsTheWholeFillsOnThemAndLeavesTheRest) {
+  const Case c = GetParam();
+  const Grid g = Grid::make(c.nx, c.ny, c.nz, 0.7 * c.nx, 0.9 * c.ny, 1.3 * c.nz);
+  Array4 all("all", int(kNPrim), g.NZ(), g.NY(), g.NX());
+  auto h = Kokkos::create_mirror(all);
+  for (int v = 0; v < kNPrim; ++v)
+    for (int k = 0; k < g.NZ(); ++k)
+      for (int j = 0; j < g.NY(); ++j)
+        for (int i = 0; i < g.NX(); ++i) h(v, k, j, i) = 1.0 + std::sin(2.0 + v + 5.1 * k + 3.7 * j + 1.3 * i) * 0.5;
+  WallConfig walls;
+  walls.slip = c.slip;
+  const double g_eff = 1.3;
+  Kokkos::deep_copy(all, h);
+  fill_box_ghosts(all, g, c.periodic_z, walls, g_eff);
+  auto full = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), all);
+  for (const PrimRange r : {kParabolicPrims, PrimRange{PN, PVY}, PrimRange{PVZ, PC}, PrimRange{PT, kNPrim}})
+    for (const bool box : {true, false}) {
+      if (!box && c.periodic_z) continue;  // the wall mirror alone: walled boxes
+      Array4 a("a", int(kNPrim), g.NZ(), g.NY(), g.NX()), mirror("mirror", int(kNPrim), g.NZ(), g.NY(), g.NX());
+      Kokkos::deep_copy(a, h);
+      if (box) {
+        fill_box_ghosts(a, g, c.periodic_z, walls, g_eff, r);
+      } else {
+        fill_wall_ghosts(a, g, walls, g_eff, Box{0, 0, 0, g.NX(), g.NY(), 1}, r);
+        Kokkos::deep_copy(mirror, h);
+        fill_wall_ghosts(mirror, g, walls, g_eff);  // the reference: the mirror of every variable
+      }
+      auto ref = box ? full : Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mirror);
+      auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+      long wrong = 0, written = 0;
+      for (int v = 0; v < kNPrim; ++v)
+        for (int k = 0; k < g.NZ(); ++k)
+          for (int j = 0; j < g.NY(); ++j)
+            for (int i = 0; i < g.NX(); ++i) {
+              const bool wall_ghost = k < g.gz || k >= g.gz + g.nz;
+              // the range's elements as the reference's (the wall mirror: its ghosts only), the
+              // others untouched
+              const bool filled = r.has(v) && (box || wall_ghost);
+              const double want = filled ? ref(v, k, j, i) : h(v, k, j, i);
+              if (std::memcmp(&ha(v, k, j, i), &want, sizeof(double)) != 0) ++wrong;
+              if (filled && std::memcmp(&ha(v, k, j, i), &h(v, k, j, i), sizeof(double)) != 0) ++written;
+            }
+      EXPECT_EQ(wrong, 0) << "variables [" << r.from << ", " << r.to << ")" << (box ? ", box fill" : ", walls");
+      if (box || g.gz > 0) {  // (a box one cell high has no wall ghosts)
+        EXPECT_GT(written, 0) << "variables [" << r.from << ", " << r.to << ")" << (box ? ", box fill" : ", walls");
+      }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Boxes, BoxGhosts,

@@ -10,7 +10,8 @@
 namespace granhydro {
 
 // periodic_z: z wraps too (no walls); otherwise the plate and ceiling mirror, with g_eff (the ghost
-// pressure is hydrostatic).
-void fill_box_ghosts(const Array4& W, const Grid& grid, bool periodic_z, const WallConfig& walls, double g_eff);
+// pressure is hydrostatic). r: the variables filled.
+void fill_box_ghosts(const Array4& W, const Grid& grid, bool periodic_z, const WallConfig& walls, double g_eff,
+                     PrimRange r = {});
 
 }  // namespace granhydro

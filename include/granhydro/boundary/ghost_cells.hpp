@@ -37,13 +37,15 @@ class GhostCells {
 
   // Every ghost of W now; g_eff: the effective gravity at the time W is for (the wall ghosts'
   // pressure is hydrostatic).
-  void fill(const Array4& W, double g_eff) {
+  void fill(const Array4& W, double g_eff) {  // every variable
     begin(W, g_eff);
     finish(W);
   }
   // A fill in two halves: until finish() the ghosts of the late directions (and the wall ghosts of
   // their columns) may be stale. One fill at a time: begin() first lands one still in flight.
-  void begin(const Array4& W, double g_eff);
+  // vars: the variables filled (the others' ghosts keep what they hold); finish() takes the W
+  // begin() was given.
+  void begin(const Array4& W, double g_eff, PrimRange vars = {});
   void finish(const Array4& W);
   bool in_flight() const { return in_flight_; }
   // Direction d's interior faces split around the ghosts in flight now.
@@ -61,6 +63,8 @@ class GhostCells {
   std::unique_ptr<HaloExchange> halo_;
   bool in_flight_ = false;
   double g_eff_ = 0;               // the gravity of the fill in flight (its late wall ghosts)
+  PrimRange vars_;                 // and its variables,
+  Array4 in_flight_vars_;          // as the view of W its messages land in
   bool late_[2] = {false, false};  // the directions whose ghosts are in flight (x, y)
 
   FaceBoxes split(const Box& box) const;  // a box of faces or cells around the ghosts in flight

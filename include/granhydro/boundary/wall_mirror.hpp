@@ -26,14 +26,14 @@ struct WallMirror {
   }
 
   // Ghost (kg, j, i) from cell (km, jm, im), `layer` cells beyond the wall face (0: the first),
-  // top: the ceiling's side.
-  KOKKOS_INLINE_FUNCTION void fill(const Array4& W, int kg, int j, int i, int km, int jm, int im, int layer,
-                                   bool top) const {
-    for (int v = 0; v < kNPrim; ++v) W(v, kg, j, i) = W(v, km, jm, im);
-    W(PVZ, kg, j, i) = -W(PVZ, km, jm, im);
-    W(PVX, kg, j, i) = tangential_sign * W(PVX, km, jm, im);
-    W(PVY, kg, j, i) = tangential_sign * W(PVY, km, jm, im);
-    W(PP, kg, j, i) = pressure(W(PP, km, jm, im), W(PN, km, jm, im), layer, top);
+  // top: the ceiling's side; the variables of r only.
+  KOKKOS_INLINE_FUNCTION void fill(const Array4& W, int kg, int j, int i, int km, int jm, int im, int layer, bool top,
+                                   PrimRange r = {}) const {
+    for (int v = r.from; v < r.to; ++v) W(v, kg, j, i) = W(v, km, jm, im);
+    if (r.has(PVZ)) W(PVZ, kg, j, i) = -W(PVZ, km, jm, im);
+    if (r.has(PVX)) W(PVX, kg, j, i) = tangential_sign * W(PVX, km, jm, im);
+    if (r.has(PVY)) W(PVY, kg, j, i) = tangential_sign * W(PVY, km, jm, im);
+    if (r.has(PP)) W(PP, kg, j, i) = pressure(W(PP, km, jm, im), W(PN, km, jm, im), layer, top);
   }
 };
 

@@ -13,7 +13,9 @@ namespace granhydro {
 
 // g_eff: effective gravity at the time the ghosts are for (the ghost pressure is hydrostatic).
 void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff);
-// The same for the columns (i, j) of `columns` only (k0, nk unused; mesh/halo_split.hpp).
-void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& columns);
+// The same for the columns (i, j) of `columns` only (k0, nk unused; mesh/halo_split.hpp), and the
+// variables of r only.
+void fill_wall_ghosts(const Array4& W, const Grid& grid, const WallConfig& walls, double g_eff, const Box& columns,
+                      PrimRange r = {});
 
 }  // namespace granhydro

@@ -120,7 +120,7 @@ class Simulation {
   // late ghost: each_face_box's early faces, the plate and ceiling faces (each reads its own
   // interior column).
   void fill_ghosts(double t);
-  void begin_ghosts(double t);
+  void begin_ghosts(double t, PrimRange vars = {});  // vars: the variables whose ghosts the next kernels read
   void finish_ghosts();
   // work(dir, faces) over every active direction's interior faces, as boxes: with ghosts in flight,
   // first the faces that read none of them, then, once landed, the rest.

@@ -33,6 +33,16 @@ enum Prim : int {
   kNPrim = 12
 };
 
+// A contiguous range [from, to) of W's variables: what a ghost fill copies.
+struct PrimRange {
+  int from = 0, to = kNPrim;
+  KOKKOS_INLINE_FUNCTION bool has(int v) const { return v >= from && v < to; }
+};
+// Within an RKL2 half step n is fixed, dufour frozen, and gamma read by no kernel through a ghost:
+// the stages' fills need only u, T, p, c and the three transport coefficients (PVX ... PKAP).
+constexpr PrimRange kParabolicPrims{PVX, PGAM};
+static_assert(PVX == 1 && PKAP + 1 == PGAM && PGAM + 1 == PDUF && PDUF + 1 == kNPrim, "kParabolicPrims' range");
+
 struct Fields {
   Grid grid;
   Array4 U;     // conserved state, the one the time integrator advances
