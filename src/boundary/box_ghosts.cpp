@@ -70,25 +70,23 @@ struct BoxGhosts {
       }
     }
     if (!(z_ghost && walls)) return;
-    // The wall rule (boundary/wall_mirror.hpp) on the copied row, from the source row.
+    // The wall rule (boundary/wall_mirror.hpp) on the copied row, from the source row: each of its
+    // variables that the range has, a vectorised loop each.
     const double sign = rule.tangential_sign;
-    if (r.has(PVX) && r.has(PVY) && r.has(PVZ) && r.has(PP)) {  // every fill asks for all four
+    const double signs[3] = {sign, sign, -1.0};  // u_x, u_y tangential; u_z odd
+    for (int m = 0; m < 3; ++m) {
+      if (!r.has(PVX + m)) continue;
+      double* const d = dst + (PVX + m) * sv;
+      const double* const q = src + (PVX + m) * sv;
+      const double f = signs[m];
       GRANHYDRO_IVDEP
-      for (int i = 0; i < NX; ++i) {
-        const int is = image(i, 0);
-        dst[PVZ * sv + i] = -src[PVZ * sv + is];
-        dst[PVX * sv + i] = sign * src[PVX * sv + is];
-        dst[PVY * sv + i] = sign * src[PVY * sv + is];
-        dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
-      }
-      return;
+      for (int i = 0; i < NX; ++i) d[i] = f * q[image(i, 0)];
     }
-    for (int i = 0; i < NX; ++i) {  // any other range: the rule's variables that are in it
+    if (!r.has(PP)) return;
+    GRANHYDRO_IVDEP
+    for (int i = 0; i < NX; ++i) {
       const int is = image(i, 0);
-      if (r.has(PVZ)) dst[PVZ * sv + i] = -src[PVZ * sv + is];
-      if (r.has(PVX)) dst[PVX * sv + i] = sign * src[PVX * sv + is];
-      if (r.has(PVY)) dst[PVY * sv + i] = sign * src[PVY * sv + is];
-      if (r.has(PP)) dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
+      dst[PP * sv + i] = rule.pressure(src[PP * sv + is], src[PN * sv + is], layer, top);
     }
   }
 };

@@ -17,32 +17,31 @@ struct Limits {
   double idx, idy, idz, sum_idx2;
   bool transport, loss, faces;
 
-  // sum over the active directions of (c(-1/2) + c(+1/2)) / dx_d^2, with c at a face the mean of
-  // its two cells (what the flux kernels use): twice the diagonal of the discrete diffusion
-  // operator, by Gershgorin also a bound on its spectral radius up to a factor 2.
+  // sum over the active directions (Mask, mesh/row_pointers.hpp) of (c(-1/2) + c(+1/2)) / dx_d^2,
+  // with c at a face the mean of its two cells (what the flux kernels use): twice the diagonal of
+  // the discrete diffusion operator, by Gershgorin also a bound on its spectral radius up to a
+  // factor 2.
+  template <int Mask>
   KOKKOS_FORCEINLINE_FUNCTION double face_sum(int v, long o) const {
     const double* w = W + v * st.sv;
     const double c = w[o];
     double s = 0.0;
-    if (idx != 0.0) s += (c + 0.5 * (w[o - 1] + w[o + 1])) * idx * idx;
-    if (idy != 0.0) s += (c + 0.5 * (w[o - st.sj] + w[o + st.sj])) * idy * idy;
-    if (idz != 0.0) s += (c + 0.5 * (w[o - st.sk] + w[o + st.sk])) * idz * idz;
+    if constexpr ((Mask & 1) != 0) s += (c + 0.5 * (w[o - 1] + w[o + 1])) * idx * idx;
+    if constexpr ((Mask & 2) != 0) s += (c + 0.5 * (w[o - st.sj] + w[o + st.sj])) * idy * idy;
+    if constexpr ((Mask & 4) != 0) s += (c + 0.5 * (w[o - st.sk] + w[o + st.sk])) * idz * idz;
     return s;
   }
 
-  // The limits of the cell at offset o, each as the value it offers its reduction.
+  // The limits of the cell at offset o, each as the value it offers its reduction, but for the
+  // split step's transport limits (cell_of_faces): the explicit step's transport limits from the
+  // cell's own coefficients, the cooling limit, the acoustic one.
   KOKKOS_FORCEINLINE_FUNCTION void cell(long o, double* v) const {
     const long sv = st.sv;
     const double n = W[PN * sv + o], c = W[PC * sv + o], T = W[PT * sv + o];
     const double ax = (dabs(W[PVX * sv + o]) + c) * idx, ay = (dabs(W[PVY * sv + o]) + c) * idy,
                  az = (dabs(W[PVZ * sv + o]) + c) * idz;
     double vis = kHuge, th = kHuge, co = kHuge;
-    if (transport && faces) {
-      // Forward Euler is stable for dt <= 1 / diagonal: 1/(2 D sum 1/dx^2) on a uniform state.
-      const double dv = (4.0 / 3.0) * face_sum(PMU, o) + face_sum(PLAM, o);
-      vis = n / dv;
-      th = 1.5 * n / face_sum(PKAP, o);
-    } else if (transport) {
+    if (transport) {
       const double Dv = ((4.0 / 3.0) * W[PMU * sv + o] + W[PLAM * sv + o]) / n;
       const double Dt = 2.0 * W[PKAP * sv + o] / (3.0 * n);
       vis = 1.0 / (2.0 * Dv * sum_idx2);
@@ -80,28 +79,19 @@ struct Limits {
     fold(ac, vis, th, co, rx, ry, rz, v);
   }
 
-  // The limits of the split step (transport, from the faces; no cooling limit) with the active
-  // directions known at compile time and no branch: what cell() gives there, bit for bit (the same
-  // terms in the same order), in a form a host row vectorises.
+  // The limits of the split step with transport: the transport limits from the faces (forward
+  // Euler is stable for dt <= 1 / diagonal: 1/(2 D sum 1/dx^2) on a uniform state), no cooling
+  // limit, the active directions known at compile time: no branch, so a host row vectorises.
   template <int Mask>
   KOKKOS_FORCEINLINE_FUNCTION void cell_of_faces(long o, double* v) const {
     const long sv = st.sv;
-    auto sum = [&](int var) {
-      const double* w = W + var * st.sv;
-      const double c = w[o];
-      double s = 0.0;
-      if constexpr ((Mask & 1) != 0) s += (c + 0.5 * (w[o - 1] + w[o + 1])) * idx * idx;
-      if constexpr ((Mask & 2) != 0) s += (c + 0.5 * (w[o - st.sj] + w[o + st.sj])) * idy * idy;
-      if constexpr ((Mask & 4) != 0) s += (c + 0.5 * (w[o - st.sk] + w[o + st.sk])) * idz * idz;
-      return s;
-    };
     const double n = W[PN * sv + o], c = W[PC * sv + o];
     const double ax = (dabs(W[PVX * sv + o]) + c) * idx, ay = (dabs(W[PVY * sv + o]) + c) * idy,
                  az = (dabs(W[PVZ * sv + o]) + c) * idz;
-    const double dv = (4.0 / 3.0) * sum(PMU) + sum(PLAM);
+    const double dv = (4.0 / 3.0) * face_sum<Mask>(PMU, o) + face_sum<Mask>(PLAM, o);
     v[0] = 1.0 / (ax + ay + az);
     v[1] = n / dv;
-    v[2] = 1.5 * n / sum(PKAP);
+    v[2] = 1.5 * n / face_sum<Mask>(PKAP, o);
     v[3] = kHuge;
     v[4] = ax;
     v[5] = ay;

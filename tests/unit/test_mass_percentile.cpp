@@ -77,10 +77,11 @@ struct Case {
   int nx = 1, nz = 1;
 };
 
+// guesses: the last search's (diagnostics/percentile_guess.hpp), tried first and updated; none by default.
 template <class Space>
-MassPercentiles<2, 1> device_percentiles(const Case& c, double fraction) {
+MassPercentiles<2, 1> device_percentiles(const Case& c, double fraction, PercentileGuesses<2>* guesses = nullptr) {
   const ViewValues<Space> e{to_device<Space>(c.a, "a"), to_device<Space>(c.b, "b"), to_device<Space>(c.m, "m"), c.nx};
-  return mass_fraction_maxima<Space>(e, Box{0, 0, 0, c.nx, 1, c.nz}, fraction);
+  return mass_fraction_maxima<Space>(e, Box{0, 0, 0, c.nx, 1, c.nz}, fraction, Communicator(), guesses);
 }
 
 // Random values (a: uniform, b: heavy-tailed, like Ma over a layer and its gas) and masses spread
@@ -221,12 +222,6 @@ TYPED_TEST(MassPercentile, OneCellAllTheMassZeroMassCellsAndNoMass) {
 // guess: centred on the answer, narrow or holding more cells than a gather takes, missing above or
 // below, of width 0 on a tie, and over a run of fields that drift, as a run's steps do; a guess
 // that holds the answer and few cells takes the search to two passes.
-template <class Space>
-MassPercentiles<2, 1> guessed_percentiles(const Case& c, double fraction, PercentileGuesses<2>& g) {
-  const ViewValues<Space> e{to_device<Space>(c.a, "a"), to_device<Space>(c.b, "b"), to_device<Space>(c.m, "m"), c.nx};
-  return mass_fraction_maxima<Space>(e, Box{0, 0, 0, c.nx, 1, c.nz}, fraction, Communicator(), &g);
-}
-
 TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
   using Space = TypeParam;
   const Case c = random_case(400, 500, 11);  // 2e5 cells: two histogram levels without a guess
@@ -243,7 +238,7 @@ TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
       g.half_width[0] = t[1] * 1e-4;
       g.centre[1] = b * (1 + t[0] * 1e-4);
       g.half_width[1] = b * t[1] * 1e-4;
-      const auto r = guessed_percentiles<Space>(c, f, g);
+      const auto r = device_percentiles<Space>(c, f, &g);
       EXPECT_EQ(r.value[0], a) << "fraction " << f << ", guess " << t[0] << " +- " << t[1];
       EXPECT_EQ(r.value[1], b) << "fraction " << f << ", guess " << t[0] << " +- " << t[1];
       EXPECT_EQ(g.tried, 2);
@@ -281,7 +276,7 @@ TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
     top.a[0] = std::nextafter(ghi, 2.0);
     top.m[0] = 0.004 * double(top.a.size());
     ASSERT_EQ(top.a[0] - glo, ghi - glo) << "the case needs the rounding it guards against";
-    const auto r = guessed_percentiles<Space>(top, 0.01, g);
+    const auto r = device_percentiles<Space>(top, 0.01, &g);
     EXPECT_EQ(g.hits, 1);
     EXPECT_GT(r.passes, 2) << "refined from the guess";
     EXPECT_EQ(r.value[0], host_percentile(top.a, top.m, 0.01));
@@ -295,7 +290,7 @@ TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
   PercentileGuesses<2> g;
   g.centre[0] = 0.5;
   g.half_width[0] = 0.0;
-  const auto r = guessed_percentiles<Space>(tie, 0.01, g);
+  const auto r = device_percentiles<Space>(tie, 0.01, &g);
   EXPECT_EQ(r.value[0], 0.5);
   EXPECT_EQ(r.value[1], host_percentile(tie.b, tie.m, 0.01));
   EXPECT_EQ(g.hits, 1);
@@ -311,7 +306,7 @@ TYPED_TEST(MassPercentile, GuessesChangeThePassesNotTheAnswer) {
       d.b[i] *= 1.001;
     }
     const long hits = run.hits;
-    const auto q = guessed_percentiles<Space>(d, 0.01, run);
+    const auto q = device_percentiles<Space>(d, 0.01, &run);
     EXPECT_EQ(q.value[0], host_percentile(d.a, d.m, 0.01)) << "step " << step;
     EXPECT_EQ(q.value[1], host_percentile(d.b, d.m, 0.01)) << "step " << step;
     if (step >= 2) {
