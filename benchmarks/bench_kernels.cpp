@@ -147,6 +147,7 @@ void BM_ParabolicStage(benchmark::State& st) {
   Kokkos::deep_copy(f.U0, f.U);
   Kokkos::deep_copy(f.Y_prev, f.U);
   Kokkos::deep_copy(f.M0, 0.0);
+  rkl2_begin_primitives(f);  // once a half step: not timed
   Kokkos::View<double*, ExecSpace::memory_space> sums("sums", kRkl2StageSums);
   const bool fused = st.range(0) != 0;
   for (auto _ : st) {
@@ -166,11 +167,11 @@ void BM_ParabolicStage(benchmark::State& st) {
     }
     Kokkos::fence();
   }
-  // fused: reads U (5), Y0, Yp, M0 (4 each) and W (12), writes Yp (5) and W_next (12); split: the
+  // fused: reads U (5), Y0, Yp, M0 (4 each) and W (12), writes Yp (5) and W_next (10); split: the
   // three face passes (7 + 2 x 5 each) and BM_Rkl2Stage's
   report(
       st, g.cells(),
-      fused ? 8.0 * (5 + 3 * 4 + 12 + 5 + 12) : 8.0 * (3 * (7 + 2 * kNCons) + 4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
+      fused ? 8.0 * (5 + 3 * 4 + 12 + 5 + 10) : 8.0 * (3 * (7 + 2 * kNCons) + 4 * (kNCons - 1) + 12 + 2 * 10 + kNCons));
 }
 BENCHMARK(BM_ParabolicStage)
     ->ArgsProduct({{0, 1}, {0, 1}})

@@ -202,10 +202,9 @@ const std::vector<KeyDef>& key_table() {
        "sound sets dt",
        GH_FIELD(numerics.parabolic)},
       {"numerics", "rkl2_kernel", any(), any(), "-",
-       "auto: fused on a GPU, split on CPU cores; fused: each RKL2 stage one kernel that forms the "
+       "auto: fused, on CPU cores and GPUs alike; fused: each RKL2 stage one kernel that forms the "
        "viscous fluxes of each cell's faces itself (half the bytes); split: every face's flux into "
-       "memory, then the stage (the faster with the state in a CPU's cache). The same numbers either "
-       "way (docs/performance.md)",
+       "memory, then the stage (one array less). The same numbers either way (docs/performance.md)",
        GH_FIELD(numerics.rkl2_kernel)},
       {"numerics", "sts_max_stages", ge(2), le(1000), "stages",
        "rkl2: at most this many stages per half step; dt is shortened so that it suffices",

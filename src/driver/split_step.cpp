@@ -57,6 +57,10 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
   const int s = nc.sts_fixed_stages > 0 ? nc.sts_fixed_stages : rkl2_stages(tau / dt_euler);
   stages += s;
   rkl2_begin(fields_);  // Y_0 into U0, by a swap
+  if (fused_stage_) {
+    KernelTimes::Scope sc(times_, "rkl2_stage");
+    rkl2_begin_primitives(fields_);  // n and dufour, which the stages keep, into W_next
+  }
   const double g_eff = plate_.gravity(t);
   const bool z_walls = !cfg_.grid.periodic_z;
   FluxParams fp{cfg_.granular, nc.limiter, nc.riemann, WallRules::of(cfg_.walls, z_walls), z_walls, g_eff};
@@ -151,10 +155,9 @@ bool Simulation::parabolic_substep(double t, double tau, bool first_half, Counte
       // (kParabolicPrims) change or are read through a ghost: n and dufour keep the ghosts of
       // the fill before the half step (the cooling's, or the primitives' after H), gamma's are
       // read by no kernel, and the hyperbolic step after the first half reads n's, which are
-      // still right. The fused stage's W after its first stage is the array W_next was, whose
-      // ghosts are from the last half step: that one fill takes every variable.
-      const bool every_prim = fused_stage_ && j == 1;
-      if (first_half || j < s) begin_ghosts(t, every_prim ? PrimRange{} : kParabolicPrims);
+      // still right. The fused stage's W after its first stage is the array W_next was, which
+      // rkl2_begin_primitives gave W's n and dufour, ghosts included.
+      if (first_half || j < s) begin_ghosts(t, kParabolicPrims);
     }
   }
   {

@@ -37,15 +37,16 @@ KOKKOS_FORCEINLINE_FUNCTION void rescale_to_temperature(double* W, long sv, long
 }
 
 // Branch-free per cell (selects instead of early returns, every variable written out). First:
-// stage 1, which also stores M(Y_0). NewW: W(Y_j) goes into an array of its own (the fused stage,
-// whose neighbours still read W(Y_{j-1})), so the variables the stage keeps (n, dufour) are copied
-// too; otherwise W is rescaled in place.
-template <bool First, bool NewW>
+// stage 1, which also stores M(Y_0). W(Y_j) goes into Wout: W itself, rescaled in place (the split
+// stage), or an array of its own (the fused stage, whose neighbours still read W(Y_{j-1})). The
+// variables the stages keep (n, dufour) are not written: in an array of its own,
+// rkl2_begin_primitives has put them there for the half step.
+template <bool First>
 struct Rkl2Cell {
   const double *U, *Y0, *Yp_in;  // Y_{j-1}, Y_0, Y_{j-2}
   double *Yp, *M0;               // Yp: where Y_j goes (Yp_in from stage 3 on)
   const double* Win;             // W(Y_{j-1})
-  double* Wout;                  // W(Y_j): Win itself unless NewW
+  double* Wout;                  // W(Y_j): Win itself, or W_next
   long sv;
   double tau, mu, nu, mu_tilde, gamma_tilde;
   double T_floor, vol;
@@ -94,10 +95,6 @@ struct Rkl2Cell {
     Yp[IEN * sv + o] = ok ? E : U[IEN * sv + o];
     // The primitives of Y_j without an EOS evaluation: n is unchanged, so g0 is too.
     const double wx = Win[PVX * sv + o], wy = Win[PVY * sv + o], wz = Win[PVZ * sv + o];
-    if constexpr (NewW) {
-      Wout[PN * sv + o] = Win[PN * sv + o];
-      Wout[PDUF * sv + o] = Win[PDUF * sv + o];
-    }
     Wout[PVX * sv + o] = ok ? ux : wx;
     Wout[PVY * sv + o] = ok ? uy : wy;
     Wout[PVZ * sv + o] = ok ? uz : wz;
@@ -106,9 +103,9 @@ struct Rkl2Cell {
 };
 
 // Stage j's cell on f's arrays (where each Y comes from: super_time_step.hpp), W(Y_j) into Wout.
-template <bool First, bool NewW>
-Rkl2Cell<First, NewW> rkl2_cell(const Fields& f, int j, const Rkl2Coefficients& c, double tau, double T_floor,
-                                const Array4& Wout) {
+template <bool First>
+Rkl2Cell<First> rkl2_cell(const Fields& f, int j, const Rkl2Coefficients& c, double tau, double T_floor,
+                          const Array4& Wout) {
   // Y_0 is in U0 (rkl2_begin): stage 1 reads Y_{j-1} = Y_0 there, stage 2 Y_{j-2} = Y_0.
   return {First ? f.U0.data() : f.U.data(),
           f.U0.data(),

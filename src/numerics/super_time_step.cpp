@@ -71,7 +71,7 @@ namespace {
 // Active: the active directions (mesh/row_pointers.hpp), so that the divergence has no branch.
 template <bool First, int Active>
 struct Rkl2Stage {
-  Rkl2Cell<First, false> cell;
+  Rkl2Cell<First> cell;
   const double *Fx, *Fy, *Fz;
   Strides st;
   double inv_dx, inv_dy, inv_dz;  // 1/spacing (of the active directions)
@@ -129,7 +129,7 @@ template <bool First, int Active, class Reduce>
 void launch_stage(const Fields& f, int j, const Rkl2Coefficients& c, double tau, double T_floor, const Reduce& reduce) {
   const Grid& gr = f.grid;
   const double* none = nullptr;
-  const Rkl2Stage<First, Active> stage{rkl2_cell<First, false>(f, j, c, tau, T_floor, f.W),
+  const Rkl2Stage<First, Active> stage{rkl2_cell<First>(f, j, c, tau, T_floor, f.W),
                                        gr.active(0) ? f.F[0].data() : none,
                                        gr.active(1) ? f.F[1].data() : none,
                                        gr.active(2) ? f.F[2].data() : none,

@@ -76,7 +76,7 @@ TEST(Memory, HugeGridIsRefusedWithTheEstimateAndWhatIsAvailable) {
     msg = e.what();
   }
   EXPECT_NE(
-      msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 497 PiB of memory (solver arrays 391 PiB"),
+      msg.find("grid 100000 x 100000 x 100000 (1e+15 cells) needs about 583 PiB of memory (solver arrays 476 PiB"),
       std::string::npos)
       << msg;
   EXPECT_NE(msg.find("only 931 GiB is available (GRANHYDRO_MEMORY_AVAILABLE)"), std::string::npos) << msg;

@@ -348,6 +348,7 @@ TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
         for (int r = 0; r < hs.rims; ++r) boxes[n++] = hs.rim[r];
       }
       Kokkos::deep_copy(left, 0.0);
+      rkl2_begin_primitives(h);  // n and dufour into W_next, as the driver does once a half step
       for (int b = 0; b < n; ++b)
         parabolic_stage(h, p, s, j, tau, T_floor, boxes[b],
                         DeviceSums<>(left.data() + b * kRkl2StageSums, kRkl2StageSums));
@@ -373,6 +374,7 @@ TEST_P(RowKernels, FusedStageIsTheSplitPairBitForBit) {
       const Fields d = twin(f);
       if (gr.active(2)) copy(d.F[2], h.F[2]);  // the wall rows
       Kokkos::deep_copy(left, 0.0);
+      rkl2_begin_primitives(d);
       for (int b = 0; b < n; ++b)
         parabolic_stage(d, p, s, j, tau, T_floor, boxes[b],
                         DeviceSums<>(left.data() + b * kRkl2StageSums, kRkl2StageSums), true);
@@ -539,7 +541,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"slice", 40, 1, 24, TransportClosure::jenkins_richman, WallThermal::inelastic},
                       Case{"column", 1, 1, 40, TransportClosure::jenkins_richman, WallThermal::adiabatic},
                       Case{"slice_garzo_dufty", 40, 1, 24, TransportClosure::garzo_dufty, WallThermal::inelastic},
-                      Case{"box3d_garzo_dufty", 12, 6, 24, TransportClosure::garzo_dufty, WallThermal::adiabatic}),
+                      Case{"box3d_garzo_dufty", 12, 6, 24, TransportClosure::garzo_dufty, WallThermal::adiabatic},
+                      // the host walks' edges: two chunks of a row (64 + 2 cells), two blocks of
+                      // j rows (17 + 16), a block of one k row (8 + 1)
+                      Case{"box3d_blocks", 66, 33, 9, TransportClosure::jenkins_richman, WallThermal::inelastic}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

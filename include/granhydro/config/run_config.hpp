@@ -17,11 +17,10 @@ enum class Integrator { euler, rk2 };  // forward Euler (BD11's first order) or 
 // step (numerics/super_time_step.hpp), with the collisional loss integrated exactly per cell.
 enum class Parabolic { explicit_stages, rkl2 };
 // Which kernels take an RKL2 stage (numerics/super_time_step.hpp): the fused one, which forms the
-// viscous fluxes of each cell's own faces in registers (about half the bytes a stage moves: the
-// faster where memory bandwidth decides, as on a GPU), or the split pair, every face's flux into
-// memory and then the stage (the faster on host cores whose state sits in cache:
-// docs/performance.md); automatic: fused on device backends, split on host ones. The same numbers
-// either way.
+// viscous fluxes of each cell's own faces in registers (about half the bytes a stage moves), or the
+// split pair, every face's flux into memory and then the stage (one array of 12 doubles a cell
+// less); automatic: fused, the faster on host cores as on a GPU (docs/performance.md). The same
+// numbers either way.
 enum class Rkl2Kernel { automatic, fused, split };
 enum class Limiter { minmod, mc };                // slope limiter of the MUSCL reconstruction
 enum class Riemann { hll, rusanov };              // approximate Riemann flux of the inviscid part

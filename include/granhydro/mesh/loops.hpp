@@ -19,7 +19,7 @@
 //   reduce_each_flat_cell(name, box, f, ...)    one flat index per cell on every backend
 //   sum_each_cell(name, box, f), sum_each_row   one sum, returned
 //   reduce_each_row_into<N>(name, box, f, sums)  N sums left in a View (DeviceSums): no wait
-//   reduce_each_row_block_into<N>(...)           the same, f.rows(k0, k1, j, i0, i1, v...) a few rows up k
+//   reduce_each_row_block_into<N>(...)           the same, f.rows(k0, k1, j0, j1, i0, i1, v...) a block of rows
 //   reduce_each_flat_cell_into<N>(...)           the same, one flat index per cell
 // values: doubles (summed), Kokkos reducers (Kokkos::Min<double>(x), ...), or, for a kernel that
 // declares an array value_type (value_count, init, join, as Kokkos's array reductions), one View.
@@ -67,12 +67,22 @@ constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecS
 namespace loops_detail {
 
 // What one index of a launch stands for: a (k, j) row whose cells the launcher walks, a row handed
-// whole to the kernel's row(), a few rows of one j handed whole to its rows(), or one cell.
+// whole to the kernel's row(), a block of rows handed whole to its rows(), or one cell.
 enum class Step { cells_of_row, row, row_block, cell };
 
-// The rows a host iteration of Step::row_block hands over: a kernel carries what a row shares with
-// the next along k (the fused parabolic stage's z faces) through up to this many rows.
-constexpr int kRowBlock = 8;
+// The rows a host iteration of Step::row_block hands over: up to kRowBlock along k by up to
+// kRowBlockJ along j, through which a kernel carries what a row shares with the next (the fused
+// parabolic stage's z and y faces). A box's j rows are split into equal blocks of at most
+// kRowBlockJ (BD11's 3D box, 20 rows: one block), so that no block is left a sliver.
+constexpr int kRowBlock = 8, kRowBlockJ = 32;
+
+struct RowBlocks {
+  int nk, nj, rows_j;  // blocks along k and j; rows a j block holds (the last may hold fewer)
+  KOKKOS_INLINE_FUNCTION static RowBlocks of(const Box& b) {
+    const int nj = (b.nj + kRowBlockJ - 1) / kRowBlockJ;
+    return {(b.nk + kRowBlock - 1) / kRowBlock, nj, nj > 0 ? (b.nj + nj - 1) / nj : 0};
+  }
+};
 
 template <Step S>
 constexpr Step on(bool host) {
@@ -81,7 +91,10 @@ constexpr Step on(bool host) {
 
 template <Step S>
 long extent(const Box& b) {
-  if constexpr (S == Step::row_block) return long(b.nj) * ((b.nk + kRowBlock - 1) / kRowBlock);
+  if constexpr (S == Step::row_block) {
+    const RowBlocks r = RowBlocks::of(b);
+    return long(r.nj) * r.nk;
+  }
   return S == Step::cell ? b.size() : long(b.nj) * b.nk;
 }
 
@@ -92,9 +105,11 @@ KOKKOS_FORCEINLINE_FUNCTION void visit(const F& f, const Box& b, const long idx,
     b.index(idx, k, j, i);
     f(k, j, i, v...);
   } else if constexpr (S == Step::row_block) {
-    const int r = int(idx), j = b.j0 + r % b.nj, k0 = b.k0 + (r / b.nj) * kRowBlock;
+    const RowBlocks blocks = RowBlocks::of(b);
+    const int r = int(idx), j0 = b.j0 + (r % blocks.nj) * blocks.rows_j, k0 = b.k0 + (r / blocks.nj) * kRowBlock;
     const int k1 = k0 + kRowBlock < b.k0 + b.nk ? k0 + kRowBlock : b.k0 + b.nk;
-    f.rows(k0, k1, j, b.i0, b.i0 + b.ni, v...);
+    const int j1 = j0 + blocks.rows_j < b.j0 + b.nj ? j0 + blocks.rows_j : b.j0 + b.nj;
+    f.rows(k0, k1, j0, j1, b.i0, b.i0 + b.ni, v...);
   } else {
     const int r = int(idx), j = b.j0 + r % b.nj, k = b.k0 + r / b.nj;
     // Bounds in locals: the compiler cannot prove the kernel's stores leave b alone, and a bound
@@ -208,9 +223,9 @@ struct SumsIntoArray {
   KOKKOS_INLINE_FUNCTION void row(const int k, const int j, const int i0, const int i1, double* v) const {
     f.row(k, j, i0, i1, v[n]...);
   }
-  KOKKOS_INLINE_FUNCTION void rows(const int k0, const int k1, const int j, const int i0, const int i1,
+  KOKKOS_INLINE_FUNCTION void rows(const int k0, const int k1, const int j0, const int j1, const int i0, const int i1,
                                    double* v) const {
-    f.rows(k0, k1, j, i0, i1, v[n]...);
+    f.rows(k0, k1, j0, j1, i0, i1, v[n]...);
   }
   KOKKOS_INLINE_FUNCTION void init(double* v) const { ((v[n] = 0.0), ...); }
   template <class D, class S>
@@ -272,10 +287,11 @@ void reduce_each_row_into(const char* name, const Box& b, const F& f, const Devi
       name, b, sums_into_array(f, std::make_index_sequence<N>()), sums);
 }
 
-// The same for a kernel that also provides rows(k0, k1, j, i0, i1, v...) on host backends: up to
-// loops_detail::kRowBlock consecutive rows of one j at once, which it walks up k (and adds to the
-// sums in that order). A thread's rows come in another order than reduce_each_row's where the box
-// has several j, so sums may differ from its in the last bits there (one j: the same bits).
+// The same for a kernel that also provides rows(k0, k1, j0, j1, i0, i1, v...) on host backends: a
+// block of up to loops_detail::kRowBlock rows along k by kRowBlockJ along j at once (the kernel
+// walks it and adds its rows to the sums in its own order). A thread's rows come in another order
+// than reduce_each_row's where the box has several j, so sums may differ from its in the last bits
+// there (one j: the same bits).
 template <std::size_t N, class Space = ExecSpace, class F>
 void reduce_each_row_block_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
   using namespace loops_detail;

@@ -22,9 +22,9 @@
 // A stage is taken by one of two sets of kernels with the same arithmetic, so the same bits
 // (numerics.rkl2_kernel): the split pair, viscous_flux on every face into F and then rkl2_stage,
 // or the fused parabolic_stage, which forms each cell's face fluxes itself and writes W(Y_j) into
-// W_next while its neighbours read W(Y_{j-1}): 46 doubles a cell and stage instead of 90 in 3D
-// (docs/performance.md), the choice for a GPU; on host cores, where a stage's state sits in cache
-// and the fused kernel computes the faces shared across y twice, the split pair is the faster.
+// W_next while its neighbours read W(Y_{j-1}): 42 doubles a cell and stage instead of 90 in 3D
+// (docs/performance.md). The fused stage is the default on every backend: on a GPU for its bytes,
+// on host cores since each face there is computed once per block of rows (parabolic_stage.cpp).
 //
 // The density-gradient heat flux -dufour grad n of the Garzo-Dufty closure is not diffusive in
 // T: dufour ~ T^{3/2} makes -div(dufour grad n) a first-derivative (advective) term in T, whose
@@ -101,17 +101,22 @@ void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const
 // faces (p: the run's flux parameters, add_to_inviscid unused), which never go through F; only the
 // plate's and the ceiling's faces are read from F[2], where viscous_flux must have put them (with
 // their rules) for this stage. W(Y_j) goes into Fields::W_next, the ghosts of W(Y_{j-1}) in W must be
-// filled, and rkl2_rotate_primitives then makes W_next W. On `cells`, a box of interior cells (a
+// filled, W_next's n and dufour must be W's (rkl2_begin_primitives, once a half step), and
+// rkl2_rotate_primitives then makes W_next W. On `cells`, a box of interior cells (a
 // decomposed run's inner cells first, while its messages travel). The same bits as viscous_flux on
 // every face followed by rkl2_stage.
 struct FluxParams;
-// Whether a run takes its RKL2 stages fused (numerics.rkl2_kernel; automatic: on device backends).
+// Whether a run takes its RKL2 stages fused (numerics.rkl2_kernel; automatic: fused).
 bool uses_fused_stage(const NumericsConfig& n);
 // cell_by_cell: one cell per index on every backend, the device path (tests: a host backend takes
 // rows otherwise); the same bits, its sums in another order.
 void parabolic_stage(const Fields& f, const FluxParams& p, int s, int j, double tau, double T_floor, const Box& cells,
                      const DeviceSums<>& report, bool cell_by_cell = false);
 void rkl2_rotate_primitives(Fields& f);  // swap W and W_next after a fused stage
+// Before a half step's fused stages: W's n and dufour, which the stages keep, into W_next, ghosts
+// included, so that the stages write only what changes (10 of W's 12 variables) and the two arrays
+// hold the same n and dufour through the half step, whichever is W.
+void rkl2_begin_primitives(const Fields& f);
 
 void rkl2_begin(Fields& f);   // Y_0 = U into U0 by swapping the two arrays (U is then stale)
 void rkl2_rotate(Fields& f);  // swap U and Y_prev after a stage
