@@ -88,10 +88,11 @@ struct ParabolicStage {
 
   // Host backends: a block of rows, k0 .. k1 - 1 by j0 .. j1 - 1, a chunk of cells at a time, each
   // j walked up k, so that every face between two rows of the block is computed once: each row's
-  // faces into local arrays (vectorised loops, one face kernel a loop: two in one loop spill), the
-  // z faces above a row become the ones below the next up k, the y faces above it the ones below
-  // the row of the next j; then its cells (a vectorised loop). Each row's sums are formed in its
-  // cells' order and added in the rows' order (j, then k), as the split stage's for one j.
+  // faces into local arrays (vectorised loops), the z faces above a row become the ones below the
+  // next up k, the y faces above it the ones below the row of the next j; then its cells (a
+  // vectorised loop). Each row's sums are formed in its cells' order and added in the rows' order
+  // (j, then k), as the split stage's for one j. The chunk: a whole row of BD11's boxes where the
+  // buffers allow (84 cells in 3D, 336 in the slice); 64 cells measured slower in both.
   KOKKOS_INLINE_FUNCTION void rows(int k0, int k1, int j0, int j1, int i0, int i1, double& flagged, double& T_cells,
                                    double& energy) const {
     const ParabolicStage self = *this;  // the stores cannot alias a local copy: its members stay in registers
