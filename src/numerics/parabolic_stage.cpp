@@ -6,9 +6,9 @@
 // n and dufour, which the stages keep, are put there once a half step: rkl2_begin_primitives).
 // A face shared by two cells is computed by both, with the same arithmetic, so each gets the same
 // bits the face kernel would have stored. A host thread takes a block of rows (up to 8 along k by
-// 32 along j) and walks each j up k, so it computes the x faces of a chunk of cells once (one face
-// more than its cells), the z faces once (one row more than a j's rows) and the y faces once (one
-// row more than the block's j rows).
+// 32 along j: mesh/loops.hpp, RowBlocks) and walks each j up k, so it computes the x faces of a
+// chunk of cells once (one face more than its cells), the z faces once (one row more than a j's
+// rows) and the y faces once (one row more than the block's j rows).
 // The wall faces are the exception: their rules (the clip against the inviscid wall flux, the
 // inelastic sink) are applied by the face kernel on the two wall rows, into F[2], and read here.
 #include <utility>
@@ -102,7 +102,9 @@ struct ParabolicStage {
     double sums[kJ][kK][3] = {};
     for (int c0 = i0; c0 < i1; c0 += kChunk) {
       const int c1 = c0 + kChunk < i1 ? c0 + kChunk : i1;
-      // the faces of the active directions only (an inactive one's array is never read)
+      // the faces of the active directions only (an inactive one's array is never read); with the
+      // sums, ≈ 87 KB of stack with y active (68 KB without): well within an OpenMP worker's
+      // (2 MiB or more by default in libgomp and libomp)
       double x[kV][X ? kChunk + 1 : 1];
       double y[2][kK][kV][Y ? kChunk : 1];  // each row's y faces below and above, by turns along j
       double z[2][kV][Z ? kChunk : 1];      // the z faces below and above the row, by turns along k

@@ -268,18 +268,20 @@ TEST(Decomposed, BlocksThatOverlapTheirHaloWithTheirInnerFacesAreBitwiseTheSeria
   expect_decomposition_independent(c, cycles(c, 0.3), false);
 }
 
-// The fused RKL2 stage (numerics.rkl2_kernel = "fused": numerics/parabolic_stage.cpp), whose cells
-// are split around the messages in flight as the faces are, and whose wall faces are taken in the
-// same two parts: bitwise the serial run, with room for the overlap and through the first impact.
-TEST(Decomposed, FusedStagesOverlappingTheHaloAreBitwiseTheSerialRun) {
+// The tests above take the RKL2 stages fused (the default: numerics/parabolic_stage.cpp), whose
+// cells are split around the messages in flight as the faces are. The split pair
+// (numerics.rkl2_kernel = "split": every face's viscous flux into F, its early faces while the
+// messages travel, then the stage): bitwise the serial run too, with room for the overlap and
+// through the first impact.
+TEST(Decomposed, SplitStagesOverlappingTheHaloAreBitwiseTheSerialRun) {
   SimConfig c = overlapping();
-  c.numerics.rkl2_kernel = Rkl2Kernel::fused;
+  c.numerics.rkl2_kernel = Rkl2Kernel::split;
   expect_decomposition_independent(c, cycles(c, 0.3), false);
 }
 
-TEST(Decomposed, FusedStagesInAShakenLayerAtTheFirstImpactAreBitwiseTheSerialRun) {
+TEST(Decomposed, SplitStagesInAShakenLayerAtTheFirstImpactAreBitwiseTheSerialRun) {
   SimConfig c = shaken(24, 1, 40, 3.0);
-  c.numerics.rkl2_kernel = Rkl2Kernel::fused;
+  c.numerics.rkl2_kernel = Rkl2Kernel::split;
   expect_decomposition_independent(c, cycles(c, 1.1), true);
 }
 

@@ -542,9 +542,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"column", 1, 1, 40, TransportClosure::jenkins_richman, WallThermal::adiabatic},
                       Case{"slice_garzo_dufty", 40, 1, 24, TransportClosure::garzo_dufty, WallThermal::inelastic},
                       Case{"box3d_garzo_dufty", 12, 6, 24, TransportClosure::garzo_dufty, WallThermal::adiabatic},
-                      // the host walks' edges: two chunks of a row (64 + 2 cells), two blocks of
-                      // j rows (17 + 16), a block of one k row (8 + 1)
-                      Case{"box3d_blocks", 66, 33, 9, TransportClosure::jenkins_richman, WallThermal::inelastic}),
+                      // the host walks' edges (parabolic_stage.cpp, loops.hpp): two chunks of a
+                      // row (128 + 2 cells with y, 512 + 2 without), two or more blocks of j rows
+                      // (17 + 16 on one thread), a block of one k row (8 + 1)
+                      Case{"box3d_blocks", 130, 33, 9, TransportClosure::jenkins_richman, WallThermal::inelastic},
+                      Case{"slice_blocks", 514, 1, 9, TransportClosure::jenkins_richman, WallThermal::adiabatic}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

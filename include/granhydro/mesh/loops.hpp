@@ -72,15 +72,22 @@ enum class Step { cells_of_row, row, row_block, cell };
 
 // The rows a host iteration of Step::row_block hands over: up to kRowBlock along k by up to
 // kRowBlockJ along j, through which a kernel carries what a row shares with the next (the fused
-// parabolic stage's z and y faces). A box's j rows are split into equal blocks of at most
-// kRowBlockJ (BD11's 3D box, 20 rows: one block), so that no block is left a sliver.
-constexpr int kRowBlock = 8, kRowBlockJ = 32;
+// parabolic stage's z and y faces). A box's j rows are split into equal blocks (no sliver) of at
+// most kRowBlockJ, and into more where the blocks would be too few to share among the threads:
+// at least kBlocksPerThread each where the box has the rows (BD11's 3D box, 20 j rows by 16
+// blocks along k: one j block on 2 threads, four of 5 rows on 16).
+constexpr int kRowBlock = 8, kRowBlockJ = 32, kBlocksPerThread = 4;
 
 struct RowBlocks {
-  int nk, nj, rows_j;  // blocks along k and j; rows a j block holds (the last may hold fewer)
-  KOKKOS_INLINE_FUNCTION static RowBlocks of(const Box& b) {
-    const int nj = (b.nj + kRowBlockJ - 1) / kRowBlockJ;
-    return {(b.nk + kRowBlock - 1) / kRowBlock, nj, nj > 0 ? (b.nj + nj - 1) / nj : 0};
+  int nk = 0, nj = 0, rows_j = 0;  // blocks along k and j; rows a j block holds (the last: fewer)
+  static RowBlocks of(const Box& b, int threads) {
+    if (b.nj <= 0 || b.nk <= 0) return {};
+    const int nk = (b.nk + kRowBlock - 1) / kRowBlock;
+    const int want = (kBlocksPerThread * threads + nk - 1) / nk;  // j blocks for enough of them
+    int nj = (b.nj + kRowBlockJ - 1) / kRowBlockJ;
+    nj = want > nj ? (want < b.nj ? want : b.nj) : nj;
+    const int rows = (b.nj + nj - 1) / nj;
+    return {nk, (b.nj + rows - 1) / rows, rows};
   }
 };
 
@@ -90,22 +97,19 @@ constexpr Step on(bool host) {
 }
 
 template <Step S>
-long extent(const Box& b) {
-  if constexpr (S == Step::row_block) {
-    const RowBlocks r = RowBlocks::of(b);
-    return long(r.nj) * r.nk;
-  }
+long extent(const Box& b, const RowBlocks& blocks = {}) {
+  if constexpr (S == Step::row_block) return long(blocks.nj) * blocks.nk;
   return S == Step::cell ? b.size() : long(b.nj) * b.nk;
 }
 
+// blocks: Step::row_block's (RowBlocks::of), unused by the other steps.
 template <Step S, class F, class... V>
-KOKKOS_FORCEINLINE_FUNCTION void visit(const F& f, const Box& b, const long idx, V&&... v) {
+KOKKOS_FORCEINLINE_FUNCTION void visit(const F& f, const Box& b, const RowBlocks& blocks, const long idx, V&&... v) {
   if constexpr (S == Step::cell) {
     int k, j, i;
     b.index(idx, k, j, i);
     f(k, j, i, v...);
   } else if constexpr (S == Step::row_block) {
-    const RowBlocks blocks = RowBlocks::of(b);
     const int r = int(idx), j0 = b.j0 + (r % blocks.nj) * blocks.rows_j, k0 = b.k0 + (r / blocks.nj) * kRowBlock;
     const int k1 = k0 + kRowBlock < b.k0 + b.nk ? k0 + kRowBlock : b.k0 + b.nk;
     const int j1 = j0 + blocks.rows_j < b.j0 + b.nj ? j0 + blocks.rows_j : b.j0 + b.nj;
@@ -126,7 +130,7 @@ template <Step S, class F>
 struct Loop {
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const { visit<S>(f, b, idx); }
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx) const { visit<S>(f, b, RowBlocks{}, idx); }
 };
 
 // V...: the type of each reduced value (one operator(), so that Kokkos can read them off it).
@@ -134,7 +138,8 @@ template <Step S, class F, class... V>
 struct Reduce {
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, V&... v) const { visit<S>(f, b, idx, v...); }
+  RowBlocks blocks;
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, V&... v) const { visit<S>(f, b, blocks, idx, v...); }
 };
 
 // A kernel that reduces into an array of value_count doubles, with its own init and join.
@@ -145,7 +150,8 @@ struct ReduceArray {
   size_type value_count;
   F f;
   Box b;
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, value_type v) const { visit<S>(f, b, idx, v); }
+  RowBlocks blocks;
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, value_type v) const { visit<S>(f, b, blocks, idx, v); }
   KOKKOS_INLINE_FUNCTION void init(value_type v) const { f.init(v); }
   // Kokkos 3 joins volatile arrays, 4 and later plain ones
 #if KOKKOS_VERSION < 40000
@@ -178,12 +184,15 @@ using reduced_t = typename reduced<std::remove_cv_t<std::remove_reference_t<R>>>
 
 template <class Space, Step S, class F, class... R>
 void reduce(const char* name, const Box& b, const F& f, R&&... values) {
-  const Kokkos::RangePolicy<Space> policy(0, extent<S>(b));
+  RowBlocks blocks;
+  if constexpr (S == Step::row_block) blocks = RowBlocks::of(b, Space().concurrency());
+  const Kokkos::RangePolicy<Space> policy(0, extent<S>(b, blocks));
   if constexpr (reduces_array<F>::value) {
     static_assert(sizeof...(R) == 1, "an array reduction has one result, a View");
-    Kokkos::parallel_reduce(name, policy, ReduceArray<S, F>{unsigned(f.value_count), f, b}, std::forward<R>(values)...);
+    Kokkos::parallel_reduce(name, policy, ReduceArray<S, F>{unsigned(f.value_count), f, b, blocks},
+                            std::forward<R>(values)...);
   } else {
-    Kokkos::parallel_reduce(name, policy, Reduce<S, F, reduced_t<R>...>{f, b}, std::forward<R>(values)...);
+    Kokkos::parallel_reduce(name, policy, Reduce<S, F, reduced_t<R>...>{f, b, blocks}, std::forward<R>(values)...);
   }
 }
 
@@ -288,10 +297,11 @@ void reduce_each_row_into(const char* name, const Box& b, const F& f, const Devi
 }
 
 // The same for a kernel that also provides rows(k0, k1, j0, j1, i0, i1, v...) on host backends: a
-// block of up to loops_detail::kRowBlock rows along k by kRowBlockJ along j at once (the kernel
-// walks it and adds its rows to the sums in its own order). A thread's rows come in another order
-// than reduce_each_row's where the box has several j, so sums may differ from its in the last bits
-// there (one j: the same bits).
+// block of rows (loops_detail::RowBlocks: up to kRowBlock along k by kRowBlockJ along j, fewer
+// along j where the threads need more blocks) at once, which the kernel walks, adding its rows to
+// the sums in its own order. A thread's rows come in another order than reduce_each_row's where
+// the box has several j (and the blocks depend on the thread count), so sums may differ from its
+// in the last bits there (one j: the same bits).
 template <std::size_t N, class Space = ExecSpace, class F>
 void reduce_each_row_block_into(const char* name, const Box& b, const F& f, const DeviceSums<Space>& sums) {
   using namespace loops_detail;

@@ -22,9 +22,10 @@
 // A stage is taken by one of two sets of kernels with the same arithmetic, so the same bits
 // (numerics.rkl2_kernel): the split pair, viscous_flux on every face into F and then rkl2_stage,
 // or the fused parabolic_stage, which forms each cell's face fluxes itself and writes W(Y_j) into
-// W_next while its neighbours read W(Y_{j-1}): 42 doubles a cell and stage instead of 90 in 3D
+// W_next while its neighbours read W(Y_{j-1}): 44 doubles a cell and stage instead of 90 in 3D
 // (docs/performance.md). The fused stage is the default on every backend: on a GPU for its bytes,
-// on host cores since each face there is computed once per block of rows (parabolic_stage.cpp).
+// on host cores since each face inside a block of rows is computed once there (parabolic_stage.cpp):
+// the faster in whole runs on this project's 2-core machine.
 //
 // The density-gradient heat flux -dufour grad n of the Garzo-Dufty closure is not diffusive in
 // T: dufour ~ T^{3/2} makes -div(dufour grad n) a first-derivative (advective) term in T, whose
@@ -104,7 +105,8 @@ void rkl2_stage(const Fields& f, int s, int j, double tau, double T_floor, const
 // filled, W_next's n and dufour must be W's (rkl2_begin_primitives, once a half step), and
 // rkl2_rotate_primitives then makes W_next W. On `cells`, a box of interior cells (a
 // decomposed run's inner cells first, while its messages travel). The same bits as viscous_flux on
-// every face followed by rkl2_stage.
+// every face followed by rkl2_stage; of the report, the counts too, and the floor energy's sum to
+// its last bits where a host thread's rows come in another order (several j: mesh/loops.hpp).
 struct FluxParams;
 // Whether a run takes its RKL2 stages fused (numerics.rkl2_kernel; automatic: fused).
 bool uses_fused_stage(const NumericsConfig& n);
