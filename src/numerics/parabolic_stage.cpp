@@ -233,15 +233,15 @@ void parabolic_stage(const Fields& f, const FluxParams& p, int s, int j, double 
 void rkl2_rotate_primitives(Fields& f) { std::swap(f.W, f.W_next); }
 
 void rkl2_begin_primitives(const Fields& f) {
-  for (const int v : {int(PN), int(PDUF)}) {
-    const auto all = Kokkos::ALL;
-    Kokkos::deep_copy(Kokkos::subview(f.W_next, v, all, all, all), Kokkos::subview(f.W, v, all, all, all));
-  }
+  // On the solver's execution space: queued with the stages after it, no fence of its own
+  const auto all = Kokkos::ALL;
+  for (const int v : {int(PN), int(PDUF)})
+    Kokkos::deep_copy(ExecSpace(), Kokkos::subview(f.W_next, v, all, all, all), Kokkos::subview(f.W, v, all, all, all));
 }
 
 bool uses_fused_stage(const NumericsConfig& n) {
   if (!uses_super_time_stepping(n)) return false;
-  return n.rkl2_kernel != Rkl2Kernel::split;  // automatic: fused, the faster on host cores too
+  return n.rkl2_kernel != Rkl2Kernel::split;  // automatic: fused on every backend
 }
 
 }  // namespace granhydro

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 
+#include <algorithm>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "granhydro/mesh/loops.hpp"
@@ -18,6 +20,25 @@ struct RowOrCell {
     rows += 1;
   }
   KOKKOS_INLINE_FUNCTION void operator()(int, int, int, double& cells, double&) const { cells += 1; }
+};
+
+// A kernel walked in blocks of rows (Step::row_block): each cell it is handed counted in hits, and
+// a block that is empty or larger than loops_detail::RowBlocks allows counted as oversized.
+struct BlockVisits {
+  Kokkos::View<int***, granhydro::ExecSpace::memory_space> hits;
+  KOKKOS_INLINE_FUNCTION void rows(int k0, int k1, int j0, int j1, int i0, int i1, double& cells,
+                                   double& oversized) const {
+    using granhydro::loops_detail::kRowBlock;
+    using granhydro::loops_detail::kRowBlockJ;
+    if (k1 <= k0 || j1 <= j0 || k1 - k0 > kRowBlock || j1 - j0 > kRowBlockJ) oversized += 1;
+    for (int k = k0; k < k1; ++k)
+      for (int j = j0; j < j1; ++j)
+        for (int i = i0; i < i1; ++i) (*this)(k, j, i, cells, oversized);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int k, int j, int i, double& cells, double&) const {
+    Kokkos::atomic_add(&hits(k, j, i), 1);
+    cells += 1;
+  }
 };
 }  // namespace loops_test_kernels
 
@@ -144,6 +165,46 @@ TEST(Loops, SumsLeftInDeviceMemoryAreTheReturnedSumsBitForBit) {
   EXPECT_TRUE(same_bytes(h(2), fa)) << h(2) << " against " << fa;
   EXPECT_TRUE(same_bytes(h(3), fc)) << h(3) << " against " << fc;
   EXPECT_EQ(h(4), -1.0) << "a launch wrote past its sums";
+}
+
+// Step::row_block (reduce_each_row_block_into: the fused RKL2 stage's host walk) visits every cell
+// of a box once, in blocks of at most kRowBlock x kRowBlockJ rows; RowBlocks::of tiles any box's rows
+// with no empty block and, for any thread count, with blocks enough for two or more a thread where
+// the box has the rows.
+TEST(Loops, RowBlocksCoverEveryRowOnceAndGiveEachThreadSeveral) {
+  for (const Box b : {Box{1, 2, 3, 5, 70, 17}, Box{0, 0, 0, 3, 1, 9}, Box{2, 1, 0, 4, 33, 8}}) {
+    const loops_test_kernels::BlockVisits f{
+        Kokkos::View<int***, ExecSpace::memory_space>("hits", b.k0 + b.nk + 1, b.j0 + b.nj + 1, b.i0 + b.ni + 1)};
+    Kokkos::View<double*, ExecSpace::memory_space> sums("sums", 2);
+    reduce_each_row_block_into<2>("block_visits", b, f, DeviceSums<>(sums.data(), 2));
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.hits);
+    const auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
+    int wrong = 0;
+    for (int k = 0; k < int(h.extent(0)); ++k)
+      for (int j = 0; j < int(h.extent(1)); ++j)
+        for (int i = 0; i < int(h.extent(2)); ++i) {
+          const bool inside =
+              i >= b.i0 && i < b.i0 + b.ni && j >= b.j0 && j < b.j0 + b.nj && k >= b.k0 && k < b.k0 + b.nk;
+          wrong += h(k, j, i) != (inside ? 1 : 0);
+        }
+    EXPECT_EQ(wrong, 0) << b.nj << " x " << b.nk << " rows";
+    EXPECT_EQ(s(0), double(b.size()));
+    EXPECT_EQ(s(1), 0.0) << "blocks empty or too large";
+  }
+  using loops_detail::kRowBlock;
+  using loops_detail::kRowBlockJ;
+  for (const int threads : {1, 2, 3, 8, 16, 64})
+    for (int nk = 1; nk <= 40; ++nk)
+      for (int nj = 1; nj <= 100; ++nj) {
+        const loops_detail::RowBlocks r = loops_detail::RowBlocks::of(Box{0, 0, 0, 4, nj, nk}, threads);
+        const std::string at =
+            std::to_string(nj) + " x " + std::to_string(nk) + " rows, " + std::to_string(threads) + " threads";
+        ASSERT_EQ(r.nk, (nk + kRowBlock - 1) / kRowBlock) << at;
+        ASSERT_TRUE(r.rows_j >= 1 && r.rows_j <= kRowBlockJ) << at << ": " << r.rows_j;
+        ASSERT_GE(r.nj * r.rows_j, nj) << at << ": a row left out";
+        ASSERT_LT((r.nj - 1) * r.rows_j, nj) << at << ": an empty block";
+        ASSERT_GE(long(r.nj) * r.nk, std::min(2L * threads, long(r.nk) * nj)) << at << ": too few blocks";
+      }
 }
 
 // Several values at once: a count, a minimum and a maximum.

@@ -19,8 +19,8 @@ enum class Parabolic { explicit_stages, rkl2 };
 // Which kernels take an RKL2 stage (numerics/super_time_step.hpp): the fused one, which forms the
 // viscous fluxes of each cell's own faces in registers (about half the bytes a stage moves), or the
 // split pair, every face's flux into memory and then the stage (one array of 12 doubles a cell
-// less); automatic: fused, the faster on host cores as on a GPU (docs/performance.md). The same
-// numbers either way.
+// less); automatic: fused on every backend (on host cores the faster in 3D, even with the split
+// pair in quasi-2D: docs/performance.md). The same numbers either way.
 enum class Rkl2Kernel { automatic, fused, split };
 enum class Limiter { minmod, mc };                // slope limiter of the MUSCL reconstruction
 enum class Riemann { hll, rusanov };              // approximate Riemann flux of the inviscid part

@@ -74,8 +74,8 @@ enum class Step { cells_of_row, row, row_block, cell };
 // kRowBlockJ along j, through which a kernel carries what a row shares with the next (the fused
 // parabolic stage's z and y faces). A box's j rows are split into equal blocks (no sliver) of at
 // most kRowBlockJ, and into more where the blocks would be too few to share among the threads:
-// at least kBlocksPerThread each where the box has the rows (BD11's 3D box, 20 j rows by 16
-// blocks along k: one j block on 2 threads, four of 5 rows on 16).
+// about kBlocksPerThread each (at least half that, by the rounding) where the box has the rows
+// (BD11's 3D box, 20 j rows by 16 blocks along k: one j block on 2 threads, four of 5 rows on 16).
 constexpr int kRowBlock = 8, kRowBlockJ = 32, kBlocksPerThread = 4;
 
 struct RowBlocks {

@@ -25,7 +25,8 @@
 // W_next while its neighbours read W(Y_{j-1}): 44 doubles a cell and stage instead of 90 in 3D
 // (docs/performance.md). The fused stage is the default on every backend: on a GPU for its bytes,
 // on host cores since each face inside a block of rows is computed once there (parabolic_stage.cpp):
-// the faster in whole runs on this project's 2-core machine.
+// the faster in 3D whole runs on this project's 2-core machine, even with the split pair in
+// quasi-2D.
 //
 // The density-gradient heat flux -dufour grad n of the Garzo-Dufty closure is not diffusive in
 // T: dufour ~ T^{3/2} makes -div(dufour grad n) a first-derivative (advective) term in T, whose
