@@ -29,7 +29,8 @@ const Choices& choices_for(Limiter) {
   return c;
 }
 const Choices& choices_for(Riemann) {
-  static const Choices c{{"hll", int(Riemann::hll)}, {"rusanov", int(Riemann::rusanov)}};
+  static const Choices c{
+      {"hll", int(Riemann::hll)}, {"rusanov", int(Riemann::rusanov)}, {"central", int(Riemann::central)}};
   return c;
 }
 const Choices& choices_for(WallSlip) {
@@ -185,9 +186,11 @@ const std::vector<KeyDef>& key_table() {
       // [numerics]
       {"numerics", "integrator", any(), any(), "-", "euler: forward Euler (BD11's first order); rk2: SSP-RK2 (Heun)",
        GH_FIELD(numerics.integrator)},
-      {"numerics", "limiter", any(), any(), "-", "slope limiter of the MUSCL reconstruction",
-       GH_FIELD(numerics.limiter)},
-      {"numerics", "riemann", any(), any(), "-", "approximate Riemann flux of the inviscid part",
+      {"numerics", "limiter", any(), any(), "-",
+       "slope limiter of the MUSCL reconstruction (not used by riemann = central)", GH_FIELD(numerics.limiter)},
+      {"numerics", "riemann", any(), any(), "-",
+       "inviscid face flux: hll, rusanov (approximate Riemann solvers on the MUSCL states), or central: the mean "
+       "of the two cells' own fluxes, no reconstruction (numerics.limiter unused), BD11's centred differences",
        GH_FIELD(numerics.riemann)},
       {"numerics", "transport", any(), any(), "-", "viscous stress and heat flux on/off (off: inviscid Euler)",
        GH_FIELD(numerics.transport)},

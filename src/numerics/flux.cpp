@@ -132,6 +132,25 @@ KOKKOS_FORCEINLINE_FUNCTION FaceState reconstruct(const Column<D>& w, int side, 
   return s;
 }
 
+// The centred scheme's state on one side of the face (Riemann::central): cell c's own primitives,
+// no reconstruction, so the face flux is the mean of the two cells' fluxes and the divergence
+// (F_{i+1} - F_{i-1}) / (2 dx), BD11's "second order finite difference". No limiter and no
+// hydrostatic reconstruction: a layer at rest in the MUSCL scheme's discrete balance is not quite
+// at rest here (an O(dz^2) difference), and nothing bounds the states but the physical
+// dissipation and the positivity fallback (docs/numerics.md).
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION FaceState cell_state(const Column<D>& w, int c) {
+  FaceState s;
+  GRANHYDRO_UNROLL
+  for (int m = 0; m < 3; ++m) s.u[m] = w(PVX + m, c);
+  s.n = w(PN, c);
+  s.T = w(PT, c);
+  s.p = w(PP, c);
+  s.c = w(PC, c);
+  s.eos = 0.0;
+  return s;
+}
+
 // The solver is a template parameter, chosen once per launch. HLL picks its upwind or star flux
 // with selects, not branches: all three are cheap, the sign of the wave speeds is unpredictable
 // in a shock or at the layer's surface, and a branch-free body lets the face loop vectorise. The
@@ -141,7 +160,10 @@ KOKKOS_FORCEINLINE_FUNCTION void riemann_flux(const FaceState& L, const FaceStat
   double FL[kNCons], FR[kNCons], UL[kNCons], UR[kNCons];
   physical_flux<D>(L, FL, UL);
   physical_flux<D>(R, FR, UR);
-  if constexpr (rs == Riemann::rusanov) {
+  if constexpr (rs == Riemann::central) {
+    GRANHYDRO_UNROLL
+    for (int v = 0; v < kNCons; ++v) F[v] = 0.5 * (FL[v] + FR[v]);
+  } else if constexpr (rs == Riemann::rusanov) {
     const double S = dmax(dabs(L.u[D]) + L.c, dabs(R.u[D]) + R.c);
     GRANHYDRO_UNROLL
     for (int v = 0; v < kNCons; ++v) F[v] = 0.5 * (FL[v] + FR[v]) - 0.5 * S * (UR[v] - UL[v]);
@@ -176,12 +198,17 @@ struct InviscidFlux {
       // reduced to the wall pressure (boundary/wall_faces.hpp). (k is fixed along a row, so this
       // branch never mispredicts.)
       const bool bottom = k == walls.plate;
-      FaceState in = reconstruct<D, lim>(w, bottom ? +1 : -1, g, gdz, true);
+      FaceState in = rs == Riemann::central ? cell_state(w, bottom ? 0 : -1)
+                                            : reconstruct<D, lim>(w, bottom ? +1 : -1, g, gdz, true);
       FaceState out = in;
       out.u[2] = -in.u[2];
       double riemann[kNCons];
       riemann_flux<D, rs>(bottom ? out : in, bottom ? in : out, riemann);
       wall_inviscid_flux(riemann, flux);
+      return 0.0;
+    }
+    if constexpr (rs == Riemann::central) {
+      riemann_flux<D, rs>(cell_state(w, -1), cell_state(w, 0), flux);
       return 0.0;
     }
     const FaceState L = reconstruct<D, lim, defer_eos>(w, -1, g, gdz);
@@ -266,7 +293,9 @@ void launch_inviscid(const Fields& f, const FluxParams& p, const Box& faces) {
 template <int D>
 void launch_inviscid(const Fields& f, const FluxParams& p, const Box& faces) {
   const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
-  if (mc && hll)
+  if (p.riemann == Riemann::central)  // no reconstruction: the limiter is not used
+    launch_inviscid<D, Limiter::mc, Riemann::central>(f, p, faces);
+  else if (mc && hll)
     launch_inviscid<D, Limiter::mc, Riemann::hll>(f, p, faces);
   else if (mc)
     launch_inviscid<D, Limiter::mc, Riemann::rusanov>(f, p, faces);
@@ -292,7 +321,9 @@ void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
 
 void launch_inviscid_walls(const Fields& f, const FluxParams& p) {
   const bool mc = p.limiter == Limiter::mc, hll = p.riemann == Riemann::hll;
-  if (mc && hll)
+  if (p.riemann == Riemann::central)
+    launch_inviscid_walls<Limiter::mc, Riemann::central>(f, p);
+  else if (mc && hll)
     launch_inviscid_walls<Limiter::mc, Riemann::hll>(f, p);
   else if (mc)
     launch_inviscid_walls<Limiter::mc, Riemann::rusanov>(f, p);

@@ -283,6 +283,7 @@ TEST(ConfigParse, EveryEnumValue) {
   EXPECT_EQ(parse("[numerics]\nlimiter = \"mc\"").numerics.limiter, Limiter::mc);
   EXPECT_EQ(parse("[numerics]\nriemann = \"hll\"").numerics.riemann, Riemann::hll);
   EXPECT_EQ(parse("[numerics]\nriemann = \"rusanov\"").numerics.riemann, Riemann::rusanov);
+  EXPECT_EQ(parse("[numerics]\nriemann = \"central\"").numerics.riemann, Riemann::central);
   EXPECT_EQ(parse("[walls]\nslip = \"no_slip\"").walls.slip, WallSlip::no_slip);
   EXPECT_EQ(parse("[walls]\nslip = \"free_slip\"").walls.slip, WallSlip::free_slip);
   EXPECT_EQ(parse("[walls]\nthermal = \"adiabatic\"").walls.thermal, WallThermal::adiabatic);

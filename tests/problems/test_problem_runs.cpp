@@ -78,6 +78,44 @@ TEST(SoundWave, ReturnsAfterOnePeriodWithItsAmplitude) {
   EXPECT_NEAR(n.cos / (eps * n0), 0.0, 0.01);
 }
 
+// The centred flux (numerics.riemann = "central", BD11's centred differences) carries the same wave
+// with no numerical dissipation. In space centred differences give omega = c sin(k dx)/dx; RK2
+// multiplies the mode by 1 + iy - y^2/2 a step (y = omega dt): |.|^2 = 1 + y^4/4, a slight growth
+// (the centred scheme has no damping of its own: the physical dissipation must stabilise it), and
+// a phase of atan2(y, 1 - y^2/2). After one period the amplitude is that growth to 1e-5 (the
+// MUSCL-HLL run above loses 1e-3, its limiter clipping the extrema), and the phase lag is
+// 2 pi - (steps) x that phase, to 2%: a lag of ~2 pi (k dx)^2/6 in space less a lead of y^3/6 a
+// step, both second order at a fixed Courant number, so it falls 4x from 32 to 64 cells a
+// wavelength. A reconstructed or upwinded flux fails the amplitude, a first-order one the ratio.
+TEST(SoundWave, CentralFluxKeepsTheAmplitudeAndLagsAtSecondOrder) {
+  double lag[2];
+  for (const int cells : {32, 64}) {
+    SimConfig c = sound_wave_config();
+    c.numerics.riemann = Riemann::central;
+    c.grid.nx = cells;
+    c.numerics.dt_max *= 64.0 / cells;  // the same Courant number
+    const Granular g = c.granular;
+    const double nu = c.problem.state.nu, n0 = g.number_density(nu), c0 = g.sound_speed(n0, c.problem.state.T);
+    const double eps = c.problem.amplitude * c.problem.state.T * g.chi(nu) / (c0 * c0);
+    const double t_end = c.grid.Lx / c0, dt = c.numerics.dt_max, dx = c.grid.Lx / cells;
+    Simulation sim(c);
+    sim.advance_to(t_end);
+    const Mode n = fourier(sim.primitive(PN), n0, 1);
+    const double amplitude = std::hypot(n.sin, n.cos) / (eps * n0);
+    // sin(kx + lag) = sin(kx) cos(lag) + cos(kx) sin(lag)
+    const int at = cells == 64 ? 1 : 0;
+    lag[at] = std::atan2(n.cos, n.sin);
+    const double k = 2 * kPi / c.grid.Lx, y = c0 * std::sin(k * dx) / dx * dt;
+    const double steps = t_end / dt, expected = 2 * kPi - steps * std::atan2(y, 1.0 - 0.5 * y * y);
+    const double growth = std::pow(1.0 + 0.25 * y * y * y * y, 0.5 * steps);
+    std::printf("central, %d cells: amplitude %.7f (%.7f), phase lag %.6f (%.6f)\n", cells, amplitude, growth, lag[at],
+                expected);
+    EXPECT_NEAR(amplitude, growth, 1e-5) << cells;
+    EXPECT_NEAR(lag[at], expected, 0.02 * expected) << cells;
+  }
+  EXPECT_NEAR(lag[0] / lag[1], 4.0, 0.1);
+}
+
 // The shear wave decays at mu k^2 / n (elastic, brief §9.2), as test_homogeneous.cpp's wave set
 // by hand does.
 TEST(ShearWave, DecaysAtTheViscousRate) {

@@ -69,3 +69,25 @@ TEST(Conservation, TotalEnergyElasticAdiabaticWalls) {
   EXPECT_LT(b.kinetic, 0.9 * a.kinetic);  // the flow did dissipate: energy moved to heat
   EXPECT_EQ(sim.counters().T_floor_cells, 0.0);
 }
+
+// The centred flux (numerics.riemann = "central") in the same walled boxes: its wall faces carry
+// no mass (the mean of the inside flux and its mirror's) and its faces are the same for both
+// cells, so mass and, at e = 1 and g = 0, total energy are conserved to round-off; the physical
+// viscosity alone keeps it stable here.
+TEST(Conservation, CentralFluxMassWithWallsAndElasticEnergy) {
+  SimConfig c = walled_box();
+  c.numerics.riemann = Riemann::central;
+  Simulation sim(c);
+  const double m0 = sim.totals().mass;
+  sim.advance_steps(500);
+  EXPECT_EQ(sim.counters().nu_floor_cells, 0.0);
+  EXPECT_LT(std::fabs(sim.totals().mass - m0) / m0, 1e-12);
+  c.granular.e = 1.0;
+  c.drive.g = 0.0;
+  Simulation elastic(c);
+  const Totals a = elastic.totals();
+  elastic.advance_steps(500);
+  const Totals b = elastic.totals();
+  EXPECT_LT(std::fabs(b.energy - a.energy) / a.energy, 1e-12);
+  EXPECT_EQ(elastic.counters().T_floor_cells, 0.0);
+}

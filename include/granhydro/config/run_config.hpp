@@ -22,8 +22,11 @@ enum class Parabolic { explicit_stages, rkl2 };
 // less); automatic: fused on every backend (on host cores the faster in 3D, even with the split
 // pair in quasi-2D: docs/performance.md). The same numbers either way.
 enum class Rkl2Kernel { automatic, fused, split };
-enum class Limiter { minmod, mc };                // slope limiter of the MUSCL reconstruction
-enum class Riemann { hll, rusanov };              // approximate Riemann flux of the inviscid part
+enum class Limiter { minmod, mc };  // slope limiter of the MUSCL reconstruction
+// The inviscid face flux: an approximate Riemann solver on the MUSCL states, or central, the mean
+// of the two cells' own fluxes (no reconstruction, no upwinding: BD11's centred differences, whose
+// only dissipation is the physical one; docs/numerics.md).
+enum class Riemann { hll, rusanov, central };
 enum class WallSlip { no_slip, free_slip };       // tangential velocity condition at plate and ceiling
 enum class WallThermal { adiabatic, inelastic };  // dT/dz = 0, or the inelastic-wall energy sink
 enum class InitProfile { hydrostatic, uniform };  // brief §9.3 elastic layer, or a uniform state
