@@ -70,10 +70,11 @@ TEST(Conservation, TotalEnergyElasticAdiabaticWalls) {
   EXPECT_EQ(sim.counters().T_floor_cells, 0.0);
 }
 
-// The centred flux (numerics.riemann = "central") in the same walled boxes: its wall faces carry
-// no mass (the mean of the inside flux and its mirror's) and its faces are the same for both
-// cells, so mass and, at e = 1 and g = 0, total energy are conserved to round-off; the physical
-// viscosity alone keeps it stable here.
+// The centred flux (numerics.riemann = "central") in the same walled boxes: each face's flux is
+// the same for both of its cells, so mass (with gravity, where the first-order fallback takes part:
+// the lumpy gas falls onto the plate) and, at e = 1 and g = 0, the total energy are conserved to
+// round-off; in the elastic box the physical viscosity alone keeps the centred scheme stable, with
+// no cell left to the fallback (a run that needed it, or went non-finite, fails).
 TEST(Conservation, CentralFluxMassWithWallsAndElasticEnergy) {
   SimConfig c = walled_box();
   c.numerics.riemann = Riemann::central;
@@ -90,4 +91,5 @@ TEST(Conservation, CentralFluxMassWithWallsAndElasticEnergy) {
   const Totals b = elastic.totals();
   EXPECT_LT(std::fabs(b.energy - a.energy) / a.energy, 1e-12);
   EXPECT_EQ(elastic.counters().T_floor_cells, 0.0);
+  EXPECT_EQ(elastic.counters().fallback_cells, 0.0);
 }
