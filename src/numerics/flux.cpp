@@ -189,6 +189,16 @@ struct InviscidFlux {
   double gdz;       // g_eff dz in z, 0 otherwise
   WallFaces walls;  // the plate's and the ceiling's face (boundary/wall_faces.hpp)
 
+  // The state on one side of the face (side as reconstruct's): the MUSCL state, or the centred
+  // scheme's cell value.
+  template <bool defer_eos = false>
+  KOKKOS_FORCEINLINE_FUNCTION FaceState side_state(const Column<D>& w, int side, bool wall = false) const {
+    if constexpr (rs == Riemann::central)
+      return cell_state(w, side < 0 ? -1 : 0);
+    else
+      return reconstruct<D, lim, defer_eos>(w, side, g, gdz, wall);
+  }
+
   // The flux through the face below the cell w points at. With defer_eos (never at a wall face),
   // faces whose states need the EOS are only flagged (returns > 0), their flux left unfinished.
   template <bool defer_eos = false>
@@ -198,8 +208,7 @@ struct InviscidFlux {
       // reduced to the wall pressure (boundary/wall_faces.hpp). (k is fixed along a row, so this
       // branch never mispredicts.)
       const bool bottom = k == walls.plate;
-      FaceState in = rs == Riemann::central ? cell_state(w, bottom ? 0 : -1)
-                                            : reconstruct<D, lim>(w, bottom ? +1 : -1, g, gdz, true);
+      FaceState in = side_state(w, bottom ? +1 : -1, true);
       FaceState out = in;
       out.u[2] = -in.u[2];
       double riemann[kNCons];
@@ -207,12 +216,8 @@ struct InviscidFlux {
       wall_inviscid_flux(riemann, flux);
       return 0.0;
     }
-    if constexpr (rs == Riemann::central) {
-      riemann_flux<D, rs>(cell_state(w, -1), cell_state(w, 0), flux);
-      return 0.0;
-    }
-    const FaceState L = reconstruct<D, lim, defer_eos>(w, -1, g, gdz);
-    const FaceState R = reconstruct<D, lim, defer_eos>(w, +1, g, gdz);
+    const FaceState L = side_state<defer_eos>(w, -1);
+    const FaceState R = side_state<defer_eos>(w, +1);
     riemann_flux<D, rs>(L, R, flux);
     return L.eos + R.eos;
   }
